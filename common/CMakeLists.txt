@@ -1,0 +1,12 @@
+# cg_common: everything the generator and the engine share that needs no GL.
+add_library(cg_common STATIC
+  src/mesh.cpp
+  src/text.cpp
+  src/output_file.cpp
+  src/model_io.cpp
+  src/patch.cpp
+  src/catmull_rom.cpp
+  src/image.cpp
+)
+target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(cg_common PUBLIC cg_glm PRIVATE stb)

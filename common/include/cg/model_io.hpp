@@ -1,0 +1,32 @@
+#pragma once
+// Model files: the project's `.3d` (triangle list) and `.3d.indexed` (shared vertices + indices),
+// the plain legacy `.3d` that many course projects write, and Wavefront OBJ. docs/formats.md is the
+// specification. Readers tell the form by content, never by file name.
+#include <string>
+#include <string_view>
+
+#include "cg/mesh.hpp"
+
+namespace cg {
+
+enum class ModelFormat {
+  kTriangles,  // "#cg3d ... layout=triangles"
+  kIndexed,    // "#cg3d ... layout=indexed"
+  kObj,        // Wavefront OBJ with v / vt / vn / f
+};
+
+// The format a path asks for: ".obj" => OBJ, else triangles (indexed when `indexed` is set or the
+// name ends in ".indexed").
+ModelFormat format_for_path(std::string_view path, bool indexed);
+
+// Writes `mesh` atomically (temporary + rename). A triangle-list mesh written as kIndexed is
+// welded first; an indexed mesh written as kTriangles is expanded. Returns the bytes written.
+// Throws UserError naming the path on I/O failure.
+std::uint64_t write_model_file(const std::string& path, const Mesh& mesh, ModelFormat format);
+
+// Parses a model of any supported form. `name` is used in messages (`name:line: ...`).
+// Throws UserError on malformed, truncated or inconsistent content.
+Mesh parse_model(std::string_view text, const std::string& name);
+Mesh read_model_file(const std::string& path);
+
+}  // namespace cg

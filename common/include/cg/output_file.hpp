@@ -1,0 +1,50 @@
+#pragma once
+// Buffered output to a file that appears only when complete: data goes to a temporary file beside
+// the target, and commit() renames it into place. Destroyed without commit(), the temporary is
+// removed, so a failed run never leaves a half-written output.
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cg {
+
+class OutputFile {
+ public:
+  // Throws UserError naming `path` when the temporary cannot be created.
+  explicit OutputFile(std::string path);
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  void put(std::string_view text);
+  void put(char c) {
+    if (used_ == buffer_.size()) flush();
+    buffer_[used_++] = c;
+  }
+  // Shortest text that reads back to the same float; "-0" is written as "0".
+  void put_float(float value);
+  void put_uint(std::uint64_t value);
+
+  // Flushes, closes and renames into place; throws UserError on any I/O failure.
+  void commit();
+  std::uint64_t bytes_written() const { return written_ + used_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  void flush();
+  void ensure(std::size_t room) {
+    if (buffer_.size() - used_ < room) flush();
+  }
+
+  std::string path_;
+  std::string temp_path_;
+  std::FILE* file_ = nullptr;
+  std::vector<char> buffer_;
+  std::size_t used_ = 0;
+  std::uint64_t written_ = 0;
+  bool failed_ = false;
+};
+
+}  // namespace cg

@@ -1,0 +1,56 @@
+#include "cg/image.hpp"
+
+#include <cstdio>
+#include <cstring>
+
+#include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
+
+#include "cg/error.hpp"
+#include "cg/output_file.hpp"
+
+namespace cg {
+
+Image read_image(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw UserError(SourcePos{path, 0}, std::string("cannot open image: ") + std::strerror(errno));
+  int w = 0, h = 0, channels = 0;
+  if (!stbi_info_from_file(f, &w, &h, &channels)) {
+    std::fclose(f);
+    throw UserError(SourcePos{path, 0}, std::string("not an image this engine can read (") +
+                                            stbi_failure_reason() + ")");
+  }
+  if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide) {
+    std::fclose(f);
+    throw UserError(SourcePos{path, 0}, "image is " + std::to_string(w) + "x" + std::to_string(h) +
+                                            "; the limit is " + std::to_string(kMaxImageSide) +
+                                            " pixels a side");
+  }
+  std::fseek(f, 0, SEEK_SET);
+  unsigned char* data = stbi_load_from_file(f, &w, &h, &channels, 4);
+  std::fclose(f);
+  if (!data)
+    throw UserError(SourcePos{path, 0}, std::string("cannot decode image (") + stbi_failure_reason() + ")");
+  Image image;
+  image.width = w;
+  image.height = h;
+  image.pixels.assign(data, data + static_cast<std::size_t>(w) * h * 4);
+  stbi_image_free(data);
+  return image;
+}
+
+namespace {
+void write_to_output(void* context, void* data, int size) {
+  static_cast<OutputFile*>(context)->put(std::string_view(static_cast<const char*>(data), size));
+}
+}  // namespace
+
+void write_png(const std::string& path, const Image& image) {
+  OutputFile out(path);
+  if (!stbi_write_png_to_func(write_to_output, &out, image.width, image.height, 4, image.pixels.data(),
+                              image.width * 4))
+    throw UserError(SourcePos{path, 0}, "PNG encoding failed");
+  out.commit();
+}
+
+}  // namespace cg

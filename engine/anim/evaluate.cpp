@@ -1,0 +1,129 @@
+#include "anim/evaluate.hpp"
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "cg/catmull_rom.hpp"
+
+namespace cg::anim {
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925;
+
+// Fraction of a lap at time t, in [0, 1), computed in double so long runs stay exact.
+double lap(double t, double period) {
+  const double f = std::fmod(t, period) / period;
+  return f < 0.0 ? f + 1.0 : f;
+}
+
+glm::vec3 safe_axis(glm::vec3 axis) {
+  const float len = glm::length(axis);
+  return len > 0.0f ? axis / len : glm::vec3(0.0f, 1.0f, 0.0f);
+}
+
+}  // namespace
+
+glm::mat3 align_frame(glm::vec3 tangent) {
+  // Up is a pure function of the tangent: world +Y, unless the tangent is within ~2.6 degrees of
+  // vertical, where world +Y can no longer fix a roll; there the reference becomes world -Z
+  // (so a path climbing straight up keeps its model facing the viewer of the default camera).
+  // This makes the frame a function of t alone, never of earlier frames, and never NaN.
+  float len = glm::length(tangent);
+  glm::vec3 x = len > 1e-12f && std::isfinite(len) ? tangent / len : glm::vec3(1.0f, 0.0f, 0.0f);
+  glm::vec3 reference(0.0f, 1.0f, 0.0f);
+  if (std::abs(x.y) > 0.999f) reference = glm::vec3(0.0f, 0.0f, -1.0f);
+  glm::vec3 z = glm::normalize(glm::cross(x, reference));
+  glm::vec3 y = glm::cross(z, x);
+  return glm::mat3(x, y, z);
+}
+
+glm::mat4 transform_matrix(const scene::Transform& transform, double t) {
+  return std::visit(
+      [t](const auto& op) -> glm::mat4 {
+        using T = std::decay_t<decltype(op)>;
+        const glm::mat4 identity(1.0f);
+        if constexpr (std::is_same_v<T, scene::Translate>) {
+          return glm::translate(identity, op.offset);
+        } else if constexpr (std::is_same_v<T, scene::Rotate>) {
+          return glm::rotate(identity, glm::radians(op.angle_degrees), safe_axis(op.axis));
+        } else if constexpr (std::is_same_v<T, scene::Scale>) {
+          return glm::scale(identity, op.factors);
+        } else if constexpr (std::is_same_v<T, scene::TimedRotate>) {
+          const auto angle = static_cast<float>(lap(t, op.period) * kTwoPi);
+          return glm::rotate(identity, angle, safe_axis(op.axis));
+        } else {
+          const CurveSample s = catmull_rom_loop(op.points, lap(t, op.period));
+          glm::mat4 m = glm::translate(identity, s.position);
+          if (op.align) m = m * glm::mat4(align_frame(s.derivative));
+          return m;
+        }
+      },
+      transform.op);
+}
+
+void evaluate(const scene::Scene& scene, double t, Frame& out) {
+  out.items.clear();
+  out.paths.clear();
+  // Pre-order storage means every parent's matrix is ready before its children need it.
+  static thread_local std::vector<glm::mat4> group_world;
+  group_world.resize(scene.groups.size());
+  for (std::size_t g = 0; g < scene.groups.size(); ++g) {
+    const scene::Group& group = scene.groups[g];
+    glm::mat4 m = group.parent >= 0 ? group_world[static_cast<std::size_t>(group.parent)] : glm::mat4(1.0f);
+    for (const scene::Transform& tr : group.transforms) {
+      if (const auto* path = std::get_if<scene::TimedTranslate>(&tr.op)) out.paths.push_back({m, path});
+      m = m * transform_matrix(tr, t);
+    }
+    group_world[g] = m;
+    for (const scene::Model& model : group.models)
+      out.items.push_back({m, model.mesh, model.texture, &model.material, g});
+  }
+}
+
+Frame evaluate(const scene::Scene& scene, double t) {
+  Frame frame;
+  evaluate(scene, t, frame);
+  return frame;
+}
+
+std::vector<glm::vec3> path_polyline(const scene::TimedTranslate& path, int samples) {
+  std::vector<glm::vec3> out;
+  out.reserve(static_cast<std::size_t>(samples));
+  for (int i = 0; i < samples; ++i)
+    out.push_back(catmull_rom_loop(path.points, static_cast<double>(i) / samples).position);
+  return out;
+}
+
+Bounds world_bounds(const scene::Scene& scene, double t) {
+  Bounds b;
+  const Frame frame = evaluate(scene, t);
+  for (const DrawItem& item : frame.items) {
+    const Bounds& local = scene.meshes[item.mesh].bounds;
+    if (local.empty) continue;
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec3 p((c & 1) ? local.max.x : local.min.x, (c & 2) ? local.max.y : local.min.y,
+                        (c & 4) ? local.max.z : local.min.z);
+      b.add(glm::vec3(item.world * glm::vec4(p, 1.0f)));
+    }
+  }
+  return b;
+}
+
+scene::Camera frame_scene(const scene::Scene& scene) {
+  scene::Camera camera;
+  const Bounds b = world_bounds(scene, 0.0);
+  const glm::vec3 centre = b.empty ? glm::vec3(0.0f) : b.centre();
+  const float radius = b.empty ? 1.0f : std::max(0.5f * glm::length(b.max - b.min), 1e-3f);
+  const float half_fov = glm::radians(camera.fov_degrees) / 2;
+  const float distance = radius / std::sin(half_fov) * 1.05f;
+  camera.look_at = centre;
+  camera.position = centre + distance * glm::normalize(glm::vec3(1.0f, 0.8f, 1.0f));
+  camera.near_plane = std::max(distance - radius, distance * 0.01f) * 0.5f;
+  camera.far_plane = (distance + radius) * 2.0f;
+  camera.from_file = false;
+  return camera;
+}
+
+}  // namespace cg::anim

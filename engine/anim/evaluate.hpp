@@ -1,0 +1,54 @@
+#pragma once
+// The scene at time t: a pure function. The same (scene, t) always gives the same frame, whatever
+// was evaluated before, so the window, the headless renderer and the tests agree.
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scene/scene.hpp"
+
+namespace cg::anim {
+
+struct DrawItem {
+  glm::mat4 world{1.0f};
+  std::size_t mesh = 0;
+  int texture = -1;
+  const scene::Material* material = nullptr;  // points into the Scene; valid while it lives
+  std::size_t group = 0;
+};
+
+// A Catmull-Rom path to draw: its points are in the space of `world` (the group's frame just
+// before the timed translate applies).
+struct PathInstance {
+  glm::mat4 world{1.0f};
+  const scene::TimedTranslate* path = nullptr;
+};
+
+struct Frame {
+  std::vector<DrawItem> items;
+  std::vector<PathInstance> paths;
+};
+
+// The matrix of one transform at time t (seconds). Timed parts reduce t modulo their period in
+// double precision first, so t = 1e6 s is as exact as t = 0.
+glm::mat4 transform_matrix(const scene::Transform& transform, double t);
+
+// The aligned frame of a curve: x follows `tangent`, y and z complete it (see align_frame in
+// evaluate.cpp for the choice of up). Columns are unit and orthogonal for any input.
+glm::mat3 align_frame(glm::vec3 tangent);
+
+// Fills `out` (reusing its storage) with every model's world matrix at time t.
+void evaluate(const scene::Scene& scene, double t, Frame& out);
+Frame evaluate(const scene::Scene& scene, double t);
+
+// Samples a path's closed loop into `samples` points (in the path's own space).
+std::vector<glm::vec3> path_polyline(const scene::TimedTranslate& path, int samples = 200);
+
+// The world-space bounds of everything drawn at time t (empty if nothing is).
+Bounds world_bounds(const scene::Scene& scene, double t);
+
+// A camera that frames the whole scene at t = 0, looking from above and to the side; used for
+// files without <camera> (the old dialect).
+scene::Camera frame_scene(const scene::Scene& scene);
+
+}  // namespace cg::anim

@@ -1,0 +1,136 @@
+// generator: tessellates primitives and Bezier patches into model files.
+// Exit status: 0 success, 1 a file could not be read or written, 2 bad command line.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "cg/error.hpp"
+#include "cg/model_io.hpp"
+#include "cg/version.hpp"
+#include "commands.hpp"
+
+namespace {
+
+using cg::generator::ArgumentError;
+using cg::generator::Command;
+
+// Refuse outputs bigger than this: a typo (sphere 1 100000 100000) should not fill a disk.
+constexpr double kMaxOutputBytes = 4.0 * (1ull << 30);
+
+void print_usage(std::FILE* to) {
+  std::fprintf(to, "usage: generator [--indexed] <primitive> <arguments...> <output file>\n\n");
+  std::fprintf(to, "primitives:\n");
+  for (const Command& c : cg::generator::commands()) {
+    std::string line = "  " + c.names[0];
+    for (const auto& a : c.args) line += " <" + a + ">";
+    line += " <file>";
+    std::fprintf(to, "%-58s %s\n", line.c_str(), c.summary.c_str());
+    if (c.names.size() > 1) {
+      std::string aliases;
+      for (std::size_t i = 1; i < c.names.size(); ++i) aliases += (i > 1 ? ", " : "") + c.names[i];
+      std::fprintf(to, "%-58s (also: %s)\n", "", aliases.c_str());
+    }
+  }
+  std::fprintf(to,
+               "\noutput: the file's name picks the format: *.obj writes Wavefront OBJ; otherwise\n"
+               "  the project's .3d text format (a triangle list). --indexed writes the indexed\n"
+               "  form (shared vertices + indices) to <file>.indexed; patch output is always\n"
+               "  indexed. Formats: docs/formats.md.\n"
+               "options: --indexed, --help, --version\n"
+               "example: generator sphere 1 10 10 sphere_1_10_10.3d\n");
+}
+
+int usage_error(const std::string& message) {
+  std::fprintf(stderr, "generator: %s\n", message.c_str());
+  print_usage(stderr);
+  return 2;
+}
+
+std::string human_bytes(double bytes) {
+  char buf[32];
+  if (bytes >= 1 << 20) std::snprintf(buf, sizeof buf, "%.1f MiB", bytes / (1 << 20));
+  else if (bytes >= 1 << 10) std::snprintf(buf, sizeof buf, "%.1f KiB", bytes / (1 << 10));
+  else std::snprintf(buf, sizeof buf, "%.0f bytes", bytes);
+  return buf;
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool indexed = false;
+  std::vector<std::string> words;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      print_usage(stdout);
+      return 0;
+    }
+    if (a == "--version") {
+      std::printf("generator %s\n", cg::kVersion);
+      return 0;
+    }
+    if (a == "--indexed") indexed = true;
+    else if (a.size() > 1 && a[0] == '-' && a[1] == '-') return usage_error("unknown option " + a);
+    else words.push_back(a);
+  }
+  if (words.empty()) return usage_error("missing primitive");
+  const Command* command = cg::generator::find_command(words[0]);
+  if (!command) return usage_error("unknown primitive \"" + words[0] + "\"");
+  const std::size_t want = command->args.size() + 1;
+  if (words.size() - 1 != want) {
+    std::string shape = command->names[0];
+    for (const auto& a : command->args) shape += " <" + a + ">";
+    return usage_error(words[0] + " takes " + std::to_string(want) + " arguments (" + shape +
+                       " <file>), got " + std::to_string(words.size() - 1));
+  }
+  const std::vector<std::string> values(words.begin() + 1, words.end() - 1);
+  std::string out = words.back();
+
+  try {
+    const cg::generator::Plan plan = command->plan(values);
+    const cg::ModelFormat format = cg::format_for_path(out, indexed || plan.always_indexed);
+    if (format == cg::ModelFormat::kIndexed && !ends_with(out, ".indexed")) out += ".indexed";
+
+    const double vertex_bytes = 80.0, index_bytes = 24.0;
+    const double estimate = format == cg::ModelFormat::kTriangles
+                                ? static_cast<double>(plan.triangles) * 3 * vertex_bytes
+                                : static_cast<double>(plan.vertices) * vertex_bytes +
+                                      static_cast<double>(plan.triangles) * index_bytes;
+    if (estimate > kMaxOutputBytes || plan.vertices > 0xffffffffull)
+      return usage_error("this would write about " + human_bytes(estimate) + " (" +
+                         std::to_string(plan.triangles) + " triangles); the limit is 4 GiB");
+
+    const bool show_progress = ::isatty(2) && plan.triangles > 1'000'000;
+    if (show_progress) std::fprintf(stderr, "generator: building %llu triangles...\n",
+                                    static_cast<unsigned long long>(plan.triangles));
+    const cg::Mesh mesh = plan.build();
+    if (show_progress) std::fprintf(stderr, "generator: writing %s...\n", out.c_str());
+    const std::uint64_t bytes = cg::write_model_file(out, mesh, format);
+    const std::uint64_t vertices = format == cg::ModelFormat::kTriangles && mesh.indexed()
+                                       ? mesh.indices.size()
+                                       : mesh.vertices.size();
+    std::printf("wrote %s: %llu vertices, %llu triangles (%s, %s)\n", out.c_str(),
+                static_cast<unsigned long long>(vertices),
+                static_cast<unsigned long long>(mesh.triangle_count()),
+                format == cg::ModelFormat::kObj       ? "OBJ"
+                : format == cg::ModelFormat::kIndexed ? "indexed"
+                                                      : "triangle list",
+                human_bytes(static_cast<double>(bytes)).c_str());
+    return 0;
+  } catch (const ArgumentError& e) {
+    return usage_error(e.what());
+  } catch (const cg::UserError& e) {
+    std::fprintf(stderr, "generator: %s\n", e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "generator: out of memory\n");
+    return 1;
+  }
+}

@@ -1,0 +1,32 @@
+#pragma once
+// A (cols+1) x (rows+1) vertex grid, the building block of every primitive. Vertex (i, j) comes
+// from `make(i, j)`; i runs "right" and j "up" as seen from the front, so the triangles
+// (i,j) (i+1,j) (i+1,j+1) and (i,j) (i+1,j+1) (i,j+1) are counter-clockwise from the front.
+// A collapsed row (a pole or apex, all its vertices at one point) gets one triangle per cell
+// instead of two, so no triangle is degenerate.
+#include <cstdint>
+
+#include "cg/mesh.hpp"
+
+namespace cg::primitives {
+
+enum class Collapse { kNone, kBottomRow, kTopRow, kBoth };
+
+template <typename MakeVertex>
+void add_grid(Mesh& mesh, int cols, int rows, Collapse collapse, MakeVertex make) {
+  const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+  const auto stride = static_cast<std::uint32_t>(cols + 1);
+  for (int j = 0; j <= rows; ++j)
+    for (int i = 0; i <= cols; ++i) mesh.vertices.push_back(make(i, j));
+  const bool bottom = collapse == Collapse::kBottomRow || collapse == Collapse::kBoth;
+  const bool top = collapse == Collapse::kTopRow || collapse == Collapse::kBoth;
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i) {
+      const std::uint32_t a = base + static_cast<std::uint32_t>(j) * stride + static_cast<std::uint32_t>(i);
+      const std::uint32_t b = a + 1, c = a + stride + 1, d = a + stride;
+      if (!(bottom && j == 0)) mesh.indices.insert(mesh.indices.end(), {a, b, c});
+      if (!(top && j == rows - 1)) mesh.indices.insert(mesh.indices.end(), {a, c, d});
+    }
+}
+
+}  // namespace cg::primitives

@@ -1,0 +1,40 @@
+#include "grid.hpp"
+#include "primitives.hpp"
+
+namespace cg::primitives {
+
+namespace {
+
+// One flat face: `origin` is its bottom-left corner seen from the front, `right` and `up` its
+// edges; the front is cross(right, up), which is where the normal points.
+void add_face(Mesh& mesh, glm::vec3 origin, glm::vec3 right, glm::vec3 up, int divisions) {
+  const glm::vec3 normal = glm::normalize(glm::cross(right, up));
+  const float n = static_cast<float>(divisions);
+  add_grid(mesh, divisions, divisions, Collapse::kNone, [&](int i, int j) {
+    const float u = static_cast<float>(i) / n, v = static_cast<float>(j) / n;
+    return Vertex{origin + u * right + v * up, normal, {u, v}};
+  });
+}
+
+}  // namespace
+
+Mesh plane(float length, int divisions) {
+  Mesh mesh;
+  const float h = length / 2;
+  add_face(mesh, {-h, 0, h}, {length, 0, 0}, {0, 0, -length}, divisions);
+  return mesh;
+}
+
+Mesh box(float length, int divisions) {
+  Mesh mesh;
+  const float h = length / 2, l = length;
+  add_face(mesh, {-h, -h, h}, {l, 0, 0}, {0, l, 0}, divisions);     // +Z
+  add_face(mesh, {h, -h, -h}, {-l, 0, 0}, {0, l, 0}, divisions);    // -Z
+  add_face(mesh, {h, -h, h}, {0, 0, -l}, {0, l, 0}, divisions);     // +X
+  add_face(mesh, {-h, -h, -h}, {0, 0, l}, {0, l, 0}, divisions);    // -X
+  add_face(mesh, {-h, h, h}, {l, 0, 0}, {0, 0, -l}, divisions);     // +Y
+  add_face(mesh, {-h, -h, -h}, {l, 0, 0}, {0, 0, l}, divisions);    // -Y
+  return mesh;
+}
+
+}  // namespace cg::primitives

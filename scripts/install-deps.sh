@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs everything the project needs from Debian 12's archive. Idempotent: packages already
+# present are left as they are. Runs as root, or through sudo when started by another user.
+set -euo pipefail
+
+packages=(
+  cmake g++ ninja-build pkg-config          # build
+  freeglut3-dev                             # the interactive window
+  libglew-dev                               # GL capability check in the window
+  libegl-dev libegl-mesa0 libgl1-mesa-dri   # headless rendering with EGL (the engine's --headless)
+  libosmesa6-dev                            # headless rendering with OSMesa (the test suite)
+  libtinyxml2-dev                           # scene files
+  libglm-dev                                # vector and matrix maths
+  libstb-dev                                # PNG/JPEG reading and PNG writing
+  libgtest-dev                              # tests
+  xvfb xauth xdotool                        # driving the real window in tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+as_root=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: not root and no sudo; install: ${missing[*]}" >&2; exit 1; }
+  as_root=(sudo)
+fi
+echo "install-deps: installing ${missing[*]}"
+"${as_root[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

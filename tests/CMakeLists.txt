@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The course staff's scenes and screenshots live outside the project (never copied in); tests
+# that need them skip, saying why, when this folder is absent.
+set(CG_OFFICIAL_DIR "${PROJECT_SOURCE_DIR}/../shared/official" CACHE PATH
+    "Folder with the staff's phase_1..phase_4 test scenes")
+
+add_library(cg_test_support STATIC support/process.cpp support/paths.cpp)
+target_include_directories(cg_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cg_test_support PUBLIC GTest::gtest)
+target_compile_definitions(cg_test_support PRIVATE
+  CG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CG_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  CG_OFFICIAL_DIR="${CG_OFFICIAL_DIR}")
+
+# Unit tests of the pure core: every tests/unit/*_test.cpp.
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+add_executable(unit_tests ${unit_sources})
+target_link_libraries(unit_tests PRIVATE cg_primitives cg_engine_core cg_test_support GTest::gtest_main)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# Command-line tests run the real executables: every tests/cli/*_test.cpp.
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+add_executable(cli_tests ${cli_sources})
+target_link_libraries(cli_tests PRIVATE cg_common cg_test_support GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE
+  CG_GENERATOR_EXE="$<TARGET_FILE:generator>"
+  CG_ENGINE_EXE="$<$<TARGET_EXISTS:engine>:$<TARGET_FILE:engine>>")
+add_dependencies(cli_tests generator)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
