@@ -1,1 +1,14 @@
-
+# Benchmarks: every bench/*_bench.cpp becomes an executable bench_<name>, built with the project
+# but never run by the tests. bench/run.sh runs them all and prints the figures.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(bench_${name} ${src})
+  target_link_libraries(bench_${name} PRIVATE cg_primitives)
+  if(TARGET cg_engine_core)
+    target_link_libraries(bench_${name} PRIVATE cg_engine_core)
+  endif()
+  if(TARGET cg_render_osmesa)
+    target_link_libraries(bench_${name} PRIVATE cg_render_osmesa)
+  endif()
+endforeach()
