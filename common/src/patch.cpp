@@ -144,6 +144,19 @@ PatchSample sample(const PatchSet& set, std::size_t patch, const Basis& bu, cons
 // index order of Newell's patches); the tests check it on the teapot.
 glm::vec3 raw_normal(const PatchSample& s) { return glm::cross(s.dv, s.du); }
 
+// A derivative shorter than this fraction of the patch's extent counts as zero.
+constexpr float kVanish = 1e-5f;
+
+// The diagonal of the patch's control points' bounding box: its size, for "negligible" tests.
+float control_extent(const PatchSet& set, std::size_t patch) {
+  glm::vec3 lo(set.points[set.patches[patch][0]]), hi = lo;
+  for (std::uint32_t i : set.patches[patch]) {
+    lo = glm::min(lo, set.points[i]);
+    hi = glm::max(hi, set.points[i]);
+  }
+  return glm::length(hi - lo);
+}
+
 }  // namespace
 
 PatchSample evaluate_patch(const PatchSet& set, std::size_t patch, float u, float v) {
@@ -161,18 +174,25 @@ Mesh tessellate(const PatchSet& set, int level) {
 
   for (std::size_t p = 0; p < set.patches.size(); ++p) {
     const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+    const float extent = control_extent(set, p);
     for (int i = 0; i <= n; ++i) {
       const float u = static_cast<float>(i) / static_cast<float>(n);
       for (int j = 0; j <= n; ++j) {
         const float v = static_cast<float>(j) / static_cast<float>(n);
         const PatchSample s = sample(set, p, bases[i], bases[j]);
         glm::vec3 normal = raw_normal(s);
-        const float scale = glm::length(s.du) * glm::length(s.dv);
-        if (!(glm::length(normal) > 1e-6f * scale) || scale == 0.0f) {
-          // A collapsed edge: step a hair towards the patch centre, where the derivatives live.
+        // A collapsed edge (all its control points at one point, as at the teapot's knob and
+        // bottom) makes the derivative along it vanish; in float it is rounding noise, not zero,
+        // so "vanishes" is judged against the patch's size, not against the other derivative.
+        const bool du_vanishes = glm::length(s.du) <= kVanish * extent;
+        const bool dv_vanishes = glm::length(s.dv) <= kVanish * extent;
+        const bool parallel = glm::length(normal) <= 1e-6f * glm::length(s.du) * glm::length(s.dv);
+        if (du_vanishes || dv_vanishes || parallel) {
+          // The normal there is the limit from inside the patch: step a hair across the
+          // collapsed edge (both ways when the derivatives are merely parallel).
           constexpr float kStep = 1e-3f;
-          const float uu = u < 0.5f ? u + kStep : u - kStep;
-          const float vv = v < 0.5f ? v + kStep : v - kStep;
+          const float uu = dv_vanishes || parallel ? (u < 0.5f ? u + kStep : u - kStep) : u;
+          const float vv = du_vanishes || parallel ? (v < 0.5f ? v + kStep : v - kStep) : v;
           normal = raw_normal(evaluate_patch(set, p, uu, vv));
         }
         const float len = glm::length(normal);
