@@ -109,7 +109,8 @@ std::vector<Command> make_commands() {
                                        quoted(a[0]) + " and " + quoted(a[1]));
                  const int sl = count("slices", a[2], 3);
                  const U s = static_cast<U>(sl);
-                 return Plan{4 * (s + 1), 4 * s, false, [=] { return primitives::ring(in, out, sl); }};
+                 const U triangles = in == 0.0f ? 2 * s : 4 * s;  // inner 0: a disc, see ring()
+                 return Plan{4 * (s + 1), triangles, false, [=] { return primitives::ring(in, out, sl); }};
                }});
   c.push_back({{"patch", "bezier", "bezier-patch"}, {"patch-file", "tessellation"},
                "Bezier patches of a .patch file (written indexed)",

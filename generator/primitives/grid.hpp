@@ -12,6 +12,15 @@ namespace cg::primitives {
 
 enum class Collapse { kNone, kBottomRow, kTopRow, kBoth };
 
+// In a collapsed row each vertex serves one cell only: vertex i of the bottom row is corner of
+// cell i, vertex i of the top row of cell i-1 (see the triangles in add_grid). Returns that cell's
+// middle in cell units (i + 0.5 or i - 0.5), clamped to [0, cols] for the one unused vertex, so
+// a pole's texture coordinate and an apex's normal can be the cell's own.
+inline double collapsed_cell_middle(int i, int cols, bool top_row) {
+  const double middle = top_row ? i - 0.5 : i + 0.5;
+  return middle < 0 ? 0 : (middle > cols ? cols : middle);
+}
+
 template <typename MakeVertex>
 void add_grid(Mesh& mesh, int cols, int rows, Collapse collapse, MakeVertex make) {
   const auto base = static_cast<std::uint32_t>(mesh.vertices.size());

@@ -37,7 +37,9 @@ Mesh torus(float radius, float tube_radius, int slices, int stacks);
 
 // Flat annulus in the XZ plane (y = 0), both faces (+Y and -Y, separate vertices), for planet
 // rings. Texture: u runs from the inner (0) to the outer edge (1), v around the ring — a radial
-// strip image gives concentric bands.
+// strip image gives concentric bands. Seen from below the bands run mirrored (as on a real ring).
+// inner_radius 0 makes a disc: its collapsed centre row has one triangle per cell (2 x slices
+// triangles instead of 4 x slices).
 Mesh ring(float inner_radius, float outer_radius, int slices);
 
 }  // namespace cg::primitives

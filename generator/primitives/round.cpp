@@ -52,9 +52,10 @@ void add_side(Mesh& mesh, float radius0, float y0, float radius1, float y1, int 
     float u = frac(i, slices);
     glm::vec3 nd = d;
     if (apex && j == stacks) {  // the apex: one vertex per cell, normal at the cell's middle
-      const double a = kTau * (i + 0.5) / slices;
+      const double middle = collapsed_cell_middle(i, slices, true);
+      const double a = kTau * middle / slices;
       nd = {static_cast<float>(std::sin(a)), 0.0f, static_cast<float>(std::cos(a))};
-      u = (static_cast<float>(i) + 0.5f) / static_cast<float>(slices);
+      u = static_cast<float>(middle / slices);
     }
     const glm::vec3 normal = glm::normalize(glm::vec3(nd.x, slope, nd.z));
     return Vertex{r * d + glm::vec3(0.0f, y, 0.0f), normal, {u, v}};
@@ -68,14 +69,15 @@ Mesh sphere(float radius, int slices, int stacks) {
   add_grid(mesh, slices, stacks, Collapse::kBoth, [&](int i, int j) {
     const bool pole = j == 0 || j == stacks;
     const double lat = -kTau / 4 + kTau / 2 * j / stacks;
-    // At a pole every copy sits on the axis; its u is the cell's middle so the texture does not
-    // twist towards the seam.
-    const double lon = kTau * (pole ? (i + 0.5) : (i % slices)) / slices;
+    const double lon = kTau * (i % slices) / slices;
     const glm::vec3 n = pole ? glm::vec3(0.0f, j == 0 ? -1.0f : 1.0f, 0.0f)
                              : glm::vec3(static_cast<float>(std::cos(lat) * std::sin(lon)),
                                          static_cast<float>(std::sin(lat)),
                                          static_cast<float>(std::cos(lat) * std::cos(lon)));
-    const float u = pole ? (static_cast<float>(i) + 0.5f) / static_cast<float>(slices) : frac(i, slices);
+    // At a pole every copy sits on the axis; its u is its cell's middle so the texture does not
+    // twist towards the seam.
+    const float u = pole ? static_cast<float>(collapsed_cell_middle(i, slices, j == stacks) / slices)
+                         : frac(i, slices);
     return Vertex{radius * n, n, {u, frac(j, stacks)}};
   });
   return mesh;
@@ -115,7 +117,9 @@ Mesh ring(float inner_radius, float outer_radius, int slices) {
     const glm::vec3 normal(0.0f, up ? 1.0f : -1.0f, 0.0f);
     // The grid's "up" (j) runs outward. Seen from above, increasing slice turns counter-clockwise,
     // which is "left" for an outward "up": the upper face walks the slices backwards.
-    add_grid(mesh, slices, 1, Collapse::kNone, [&](int i, int j) {
+    // An inner radius of 0 is a disc: its centre row is collapsed, one triangle a cell.
+    const Collapse centre = inner_radius == 0.0f ? Collapse::kBottomRow : Collapse::kNone;
+    add_grid(mesh, slices, 1, centre, [&](int i, int j) {
       const int k = up ? slices - i : i;
       const glm::vec3 d = around(k, slices);
       const float r = j == 0 ? inner_radius : outer_radius;
