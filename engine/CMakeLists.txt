@@ -2,7 +2,48 @@
 find_package(tinyxml2 REQUIRED)
 add_library(cg_engine_core STATIC
   scene/loader.cpp
+  scene/xml_repair.cpp
+  scene/xml_document.cpp
+  scene/load_context.cpp
+  scene/attributes.cpp
+  scene/asset_resolver.cpp
+  scene/view.cpp
+  scene/lights.cpp
+  scene/transforms.cpp
+  scene/models.cpp
   anim/evaluate.cpp
+  view/orbit_camera.cpp
+  view/fly_camera.cpp
+  view/viewer.cpp
+  view/input_script.cpp
 )
 target_include_directories(cg_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2)
+
+# cg_render: the only code that calls GL. It names gl* functions directly (render/gl.hpp) and
+# links no GL library itself: each program below links exactly one.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(GLUT REQUIRED)
+find_package(GLEW REQUIRED)
+find_library(OSMESA_LIBRARY NAMES OSMesa REQUIRED)
+
+add_library(cg_render STATIC
+  render/view_setup.cpp
+  render/gpu_mesh.cpp
+  render/gpu_texture.cpp
+  render/renderer.cpp
+  render/readback.cpp
+)
+target_link_libraries(cg_render PUBLIC cg_engine_core)
+
+# Headless rendering, twice: through EGL (the engine's --headless, with libGL's dispatch) and
+# through OSMesa (the test suite and benchmarks). headless_renderer.cpp is compiled into each so
+# that its call to make_headless_context binds to that library's context.
+add_library(cg_headless_egl STATIC platform/egl_context.cpp platform/headless_renderer.cpp)
+target_link_libraries(cg_headless_egl PUBLIC cg_render OpenGL::EGL OpenGL::GL)
+
+add_library(cg_headless_osmesa STATIC platform/osmesa_context.cpp platform/headless_renderer.cpp)
+target_link_libraries(cg_headless_osmesa PUBLIC cg_render ${OSMESA_LIBRARY})
+
+add_executable(engine main.cpp cli_options.cpp headless_main.cpp platform/glut_window.cpp)
+target_link_libraries(engine PRIVATE cg_headless_egl GLUT::GLUT GLEW::GLEW OpenGL::GL)

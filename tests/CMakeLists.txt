@@ -29,3 +29,20 @@ target_compile_definitions(cli_tests PRIVATE
   CG_ENGINE_EXE="$<$<TARGET_EXISTS:engine>:$<TARGET_FILE:engine>>")
 add_dependencies(cli_tests generator)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# Golden-image tests: render scenes of the project's own through OSMesa and compare with the
+# reviewed PNGs in tests/golden/. Re-bless (after looking at the new images): CG_BLESS=1 ctest -L golden
+add_library(cg_test_fixtures STATIC support/image_compare.cpp support/model_fixtures.cpp)
+target_link_libraries(cg_test_fixtures PUBLIC cg_test_support cg_primitives cg_common)
+file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
+add_executable(render_tests ${render_sources})
+target_link_libraries(render_tests PRIVATE cg_headless_osmesa cg_test_fixtures GTest::gtest_main)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS golden)
+
+# Conformance with the staff's screenshots (../shared/official), models made by the generator.
+file(GLOB conformance_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/*_test.cpp)
+add_executable(conformance_tests ${conformance_sources})
+target_link_libraries(conformance_tests PRIVATE cg_headless_osmesa cg_test_fixtures GTest::gtest_main)
+target_compile_definitions(conformance_tests PRIVATE CG_GENERATOR_EXE="$<TARGET_FILE:generator>")
+add_dependencies(conformance_tests generator)
+gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conformance)

@@ -78,7 +78,7 @@ void evaluate(const scene::Scene& scene, double t, Frame& out) {
     }
     group_world[g] = m;
     for (const scene::Model& model : group.models)
-      out.items.push_back({m, model.mesh, model.texture, &model.material, g});
+      out.items.push_back({m, model.mesh, model.texture, &model.material, &model, g});
   }
 }
 

@@ -14,6 +14,7 @@ struct DrawItem {
   std::size_t mesh = 0;
   int texture = -1;
   const scene::Material* material = nullptr;  // points into the Scene; valid while it lives
+  const scene::Model* model = nullptr;        // likewise
   std::size_t group = 0;
 };
 

@@ -1,0 +1,102 @@
+#include "cli_options.hpp"
+
+#include <cstdio>
+
+#include "cg/text.hpp"
+#include "platform/headless_context.hpp"
+
+namespace cg::engine {
+
+namespace {
+
+double parse_number(const std::string& flag, const std::string& value, double min, double max) {
+  auto v = parse_double(value);
+  if (!v || *v < min || *v > max)
+    throw ArgumentError(flag + " needs a number in [" + std::to_string(min) + ", " +
+                        std::to_string(max) + "], got " + quoted(value));
+  return *v;
+}
+
+int parse_count(const std::string& flag, const std::string& value, int min, int max) {
+  auto v = parse_int(value);
+  if (!v || *v < min || *v > max)
+    throw ArgumentError(flag + " needs an integer in [" + std::to_string(min) + ", " +
+                        std::to_string(max) + "], got " + quoted(value));
+  return static_cast<int>(*v);
+}
+
+}  // namespace
+
+EngineOptions parse_engine_options(const std::vector<std::string>& args) {
+  EngineOptions o;
+  bool wants_frames = false, wants_fps = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw ArgumentError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") o.help = true;
+    else if (a == "--version") o.version = true;
+    else if (a == "--headless") o.headless = true;
+    else if (a == "--output" || a == "-o") o.output = value();
+    else if (a == "--time") o.time = parse_number(a, value(), -1e9, 1e9);
+    else if (a == "--frames") o.frames = parse_count(a, value(), 1, 100000), wants_frames = true;
+    else if (a == "--fps") o.fps = parse_number(a, value(), 0.001, 10000), wants_fps = true;
+    else if (a == "--size") {
+      const std::string& v = value();
+      const auto x = v.find_first_of("xX");
+      if (x == std::string::npos) throw ArgumentError("--size needs WIDTHxHEIGHT, got " + quoted(v));
+      const int side = platform::kMaxHeadlessSide;
+      o.width = parse_count("--size width", v.substr(0, x), 1, side);
+      o.height = parse_count("--size height", v.substr(x + 1), 1, side);
+    } else if (a == "--wireframe") o.render.wireframe = true;
+    else if (a == "--filled") o.render.wireframe = false;
+    else if (a == "--axes") o.render.axes = true;
+    else if (a == "--curves") o.render.curves = true;
+    else if (a == "--no-lighting") o.render.lighting = false;
+    else if (a == "--no-textures") o.render.textures = false;
+    else if (a == "--no-cull") o.render.cull_back_faces = false;
+    else if (a == "--script") o.script = value();
+    else if (a.size() > 1 && a[0] == '-') throw ArgumentError("unknown option " + a);
+    else if (o.scene_file.empty()) o.scene_file = a;
+    else throw ArgumentError("only one scene file, got " + quoted(o.scene_file) + " and " + quoted(a));
+  }
+  if (o.help || o.version) return o;
+  if (o.scene_file.empty()) throw ArgumentError("missing scene file");
+  if (o.headless && o.output.empty()) throw ArgumentError("--headless needs --output FILE.png");
+  if (!o.headless && !o.output.empty()) throw ArgumentError("--output is for --headless");
+  if (!o.headless && (wants_frames || wants_fps))
+    throw ArgumentError("--frames and --fps are for --headless");
+  return o;
+}
+
+std::string frame_path(const std::string& output, int index, int count) {
+  if (count <= 1) return output;
+  const auto slash = output.find_last_of('/');
+  auto dot = output.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) dot = output.size();
+  char number[16];
+  std::snprintf(number, sizeof number, "_%04d", index);
+  return output.substr(0, dot) + number + output.substr(dot);
+}
+
+std::string engine_usage() {
+  return "usage: engine SCENE.xml [options]\n"
+         "  without --headless: opens a window (press h for the keys)\n"
+         "  --headless --output FILE.png   render offscreen to PNG (no display needed)\n"
+         "  --time T          scene time in seconds of the (first) frame (default 0)\n"
+         "  --size WxH        image size (default: the scene's <window>, else 800x800)\n"
+         "  --frames N        render N frames, FILE_0000.png ... (default 1)\n"
+         "  --fps F           frames per second of scene time for --frames (default 25)\n"
+         "  --wireframe       draw polygons as lines\n"
+         "  --axes            draw the X (red), Y (green) and Z (blue) axes\n"
+         "  --curves          draw every Catmull-Rom path\n"
+         "  --no-lighting     ignore the scene's lights\n"
+         "  --no-textures     ignore the scene's textures\n"
+         "  --no-cull         draw back faces too\n"
+         "  --script FILE     window: replay the input script FILE (see docs/engine.md)\n"
+         "  --help, --version\n";
+}
+
+}  // namespace cg::engine

@@ -1,0 +1,46 @@
+#pragma once
+// The engine's command line. These flag names are a contract other tools use: keep them.
+//   engine SCENE.xml                                  the interactive window
+//   engine SCENE.xml --headless --output out.png      one frame offscreen
+//     [--time T] [--size WxH] [--frames N --fps F] [--wireframe] [--axes] [--curves]
+//     [--no-lighting] [--no-textures] [--no-cull]
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "render/options.hpp"
+
+namespace cg::engine {
+
+struct EngineOptions {
+  std::string scene_file;
+  bool help = false;
+  bool version = false;
+
+  bool headless = false;
+  std::string output;  // PNG path; with --frames N > 1, frame k goes to <stem>_<kkkk><ext>
+  double time = 0.0;   // seconds; the first frame's time
+  int width = 0;       // 0: the scene's <window> size
+  int height = 0;
+  int frames = 1;
+  double fps = 25.0;
+  render::RenderOptions render;
+
+  // Window only: replay this input script (docs/engine.md) instead of waiting for a person.
+  std::string script;
+};
+
+class ArgumentError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws ArgumentError naming the flag and the bad value.
+EngineOptions parse_engine_options(const std::vector<std::string>& args);
+
+// The path of frame `index` of `count` for `output` (unchanged when count == 1).
+std::string frame_path(const std::string& output, int index, int count);
+
+std::string engine_usage();
+
+}  // namespace cg::engine

@@ -1,0 +1,26 @@
+#include "headless_main.hpp"
+
+#include <cstdio>
+
+#include "cg/error.hpp"
+#include "platform/headless_renderer.hpp"
+
+namespace cg::engine {
+
+int run_headless(const scene::Scene& scene, const EngineOptions& options) {
+  const int width = options.width > 0 ? options.width : scene.window.width;
+  const int height = options.height > 0 ? options.height : scene.window.height;
+  platform::HeadlessRenderer renderer(scene, width, height);
+  for (const std::string& w : renderer.renderer().warnings()) std::fprintf(stderr, "%s\n", w.c_str());
+  for (int k = 0; k < options.frames; ++k) {
+    const double t = options.time + k / options.fps;
+    const std::string path = frame_path(options.output, k, options.frames);
+    write_png(path, renderer.render(t, options.render));
+    if (options.frames <= 3 || k == 0 || k == options.frames - 1)
+      std::printf("wrote %s (%dx%d, t=%g s)\n", path.c_str(), width, height, t);
+  }
+  if (options.frames > 3) std::printf("wrote %d frames\n", options.frames);
+  return 0;
+}
+
+}  // namespace cg::engine

@@ -1,0 +1,45 @@
+// engine: draws a scene file in a window, or headless to PNG.
+// Exit status: 0 success, 1 the scene or a file it names is wrong, or rendering failed,
+// 2 bad command line.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cg/error.hpp"
+#include "cg/version.hpp"
+#include "cli_options.hpp"
+#include "headless_main.hpp"
+#include "scene/scene.hpp"
+
+int main(int argc, char** argv) {
+  using namespace cg::engine;
+  EngineOptions options;
+  try {
+    options = parse_engine_options(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const ArgumentError& e) {
+    std::fprintf(stderr, "engine: %s\n%s", e.what(), engine_usage().c_str());
+    return 2;
+  }
+  if (options.help) {
+    std::fputs(engine_usage().c_str(), stdout);
+    return 0;
+  }
+  if (options.version) {
+    std::printf("engine %s\n", cg::kVersion);
+    return 0;
+  }
+  try {
+    cg::scene::Scene scene = cg::scene::load_scene(options.scene_file);
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    return options.headless ? run_headless(scene, options) : run_window(scene, options, argc, argv);
+  } catch (const cg::UserError& e) {
+    std::fprintf(stderr, "engine: %s\n", e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "engine: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "engine: %s\n", e.what());
+    return 1;
+  }
+}

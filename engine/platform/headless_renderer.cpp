@@ -1,0 +1,38 @@
+#include "platform/headless_renderer.hpp"
+
+#include "render/gl.hpp"
+#include "render/readback.hpp"
+#include "render/view_setup.hpp"
+
+namespace cg::platform {
+
+HeadlessRenderer::HeadlessRenderer(const scene::Scene& scene, int width, int height)
+    : scene_(scene), context_(make_headless_context(width, height)),
+      renderer_(std::make_unique<render::Renderer>(scene)) {}
+
+HeadlessRenderer::~HeadlessRenderer() {
+  renderer_.reset();  // GL objects go before the context that owns them
+  context_.reset();
+}
+
+Image HeadlessRenderer::render(double t, const render::RenderOptions& options) {
+  return render(t, options, scene_.camera);
+}
+
+Image HeadlessRenderer::render(double t, const render::RenderOptions& options,
+                               const scene::Camera& camera) {
+  anim::evaluate(scene_, t, frame_);
+  renderer_->draw(frame_, render::view_from_camera(camera, context_->width(), context_->height()),
+                  options);
+  return render::read_framebuffer(context_->width(), context_->height());
+}
+
+void HeadlessRenderer::draw_only(double t, const render::RenderOptions& options) {
+  anim::evaluate(scene_, t, frame_);
+  renderer_->draw(frame_,
+                  render::view_from_camera(scene_.camera, context_->width(), context_->height()),
+                  options);
+  glFinish();
+}
+
+}  // namespace cg::platform

@@ -1,0 +1,158 @@
+#include "render/renderer.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace cg::render {
+
+namespace {
+
+// Axes are drawn this far each way from the origin, as the staff engine's are.
+constexpr float kAxisLength = 100.0f;
+
+void set_material(GLenum what, const glm::vec3& colour) {
+  const float rgba[4] = {colour.r, colour.g, colour.b, 1.0f};
+  glMaterialfv(GL_FRONT_AND_BACK, what, rgba);
+}
+
+}  // namespace
+
+Renderer::Renderer(const scene::Scene& scene) : scene_(scene) {
+  meshes_.reserve(scene.meshes.size());
+  for (const scene::MeshAsset& m : scene.meshes) meshes_.emplace_back(m.mesh);
+  textures_.reserve(scene.textures.size());
+  for (const scene::TextureAsset& t : scene.textures) textures_.emplace_back(t.image);
+  GLint max_lights = 8;
+  glGetIntegerv(GL_MAX_LIGHTS, &max_lights);
+  max_lights_ = max_lights;
+  if (static_cast<int>(scene.lights.size()) > max_lights_)
+    warnings_.push_back(scene.lights[static_cast<std::size_t>(max_lights_)].where.str() +
+                        ": warning: only the first " + std::to_string(max_lights_) +
+                        " lights are used (the fixed-function pipeline's limit)");
+}
+
+void Renderer::draw(const anim::Frame& frame, const ViewSetup& view, const RenderOptions& options) {
+  glViewport(0, 0, view.width, view.height);
+  glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  if (options.cull_back_faces) glEnable(GL_CULL_FACE);
+  else glDisable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glPolygonMode(GL_FRONT_AND_BACK, options.wireframe ? GL_LINE : GL_FILL);
+
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixf(glm::value_ptr(view.projection));
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixf(glm::value_ptr(view.view));
+
+  const bool lit = options.lighting && !scene_.lights.empty();
+  set_up_lights(lit);  // light positions are given in world space: modelview = view here
+  glDisable(GL_LIGHTING);
+  glDisable(GL_TEXTURE_2D);
+  if (options.axes) draw_axes();
+  if (options.curves) draw_paths(frame, view.view);
+  draw_models(frame, view.view, options, lit);
+}
+
+void Renderer::set_up_lights(bool lit) {
+  for (int i = 0; i < max_lights_; ++i) glDisable(static_cast<GLenum>(GL_LIGHT0 + i));
+  if (!lit) return;
+  // The staff's phase-4 notes: a global ambient of 1 so that material ambient shows without a
+  // light ambient term. Normals are renormalised after the modelview (non-uniform scales too).
+  const float global_ambient[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, global_ambient);
+  glEnable(GL_NORMALIZE);
+  const int count = std::min(static_cast<int>(scene_.lights.size()), max_lights_);
+  for (int i = 0; i < count; ++i) {
+    const scene::Light& light = scene_.lights[static_cast<std::size_t>(i)];
+    const auto id = static_cast<GLenum>(GL_LIGHT0 + i);
+    const float black[4] = {0, 0, 0, 1};
+    const float diffuse[4] = {light.diffuse.r, light.diffuse.g, light.diffuse.b, 1};
+    const float specular[4] = {light.specular.r, light.specular.g, light.specular.b, 1};
+    glLightfv(id, GL_AMBIENT, black);
+    glLightfv(id, GL_DIFFUSE, diffuse);
+    glLightfv(id, GL_SPECULAR, specular);
+    float position[4];
+    if (light.type == scene::LightType::kDirectional) {
+      position[0] = light.direction.x, position[1] = light.direction.y, position[2] = light.direction.z;
+      position[3] = 0.0f;
+    } else {
+      position[0] = light.position.x, position[1] = light.position.y, position[2] = light.position.z;
+      position[3] = 1.0f;
+    }
+    glLightfv(id, GL_POSITION, position);
+    if (light.type == scene::LightType::kSpot) {
+      const float direction[3] = {light.direction.x, light.direction.y, light.direction.z};
+      glLightfv(id, GL_SPOT_DIRECTION, direction);
+      glLightf(id, GL_SPOT_CUTOFF, light.cutoff_degrees);
+      glLightf(id, GL_SPOT_EXPONENT, 0.0f);
+    } else {
+      glLightf(id, GL_SPOT_CUTOFF, 180.0f);
+    }
+    glEnable(id);
+  }
+}
+
+void Renderer::draw_axes() const {
+  glBegin(GL_LINES);
+  glColor3f(1, 0, 0), glVertex3f(-kAxisLength, 0, 0), glVertex3f(kAxisLength, 0, 0);
+  glColor3f(0, 1, 0), glVertex3f(0, -kAxisLength, 0), glVertex3f(0, kAxisLength, 0);
+  glColor3f(0, 0, 1), glVertex3f(0, 0, -kAxisLength), glVertex3f(0, 0, kAxisLength);
+  glEnd();
+}
+
+void Renderer::draw_paths(const anim::Frame& frame, const glm::mat4& view) {
+  glColor3f(1, 1, 1);
+  for (const anim::PathInstance& p : frame.paths) {
+    auto it = path_lines_.find(p.path);
+    if (it == path_lines_.end()) it = path_lines_.emplace(p.path, anim::path_polyline(*p.path)).first;
+    glLoadMatrixf(glm::value_ptr(view * p.world));
+    glBegin(GL_LINE_LOOP);
+    for (const glm::vec3& q : it->second) glVertex3f(q.x, q.y, q.z);
+    glEnd();
+  }
+  glLoadMatrixf(glm::value_ptr(view));
+}
+
+void Renderer::draw_models(const anim::Frame& frame, const glm::mat4& view,
+                           const RenderOptions& options, bool lit) {
+  if (lit) glEnable(GL_LIGHTING);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  const GpuMesh* bound = nullptr;
+  for (const anim::DrawItem& item : frame.items) {
+    const scene::Material& m = *item.material;
+    const bool textured = options.textures && item.texture >= 0;
+    if (lit) {
+      set_material(GL_AMBIENT, m.ambient);
+      set_material(GL_DIFFUSE, m.diffuse);
+      set_material(GL_SPECULAR, m.specular);
+      set_material(GL_EMISSION, m.emissive);
+      glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+    } else {
+      // Unlit (phases 1-3): white, as the staff draws, unless the model names a colour.
+      const glm::vec3 c = textured || !item.model->has_color ? glm::vec3(1.0f) : m.diffuse;
+      glColor3f(c.r, c.g, c.b);
+    }
+    if (textured) {
+      glEnable(GL_TEXTURE_2D);
+      glBindTexture(GL_TEXTURE_2D, textures_[static_cast<std::size_t>(item.texture)].id());
+    } else {
+      glDisable(GL_TEXTURE_2D);
+    }
+    glLoadMatrixf(glm::value_ptr(view * item.world));
+    const GpuMesh& mesh = meshes_[item.mesh];
+    if (&mesh != bound) mesh.bind(), bound = &mesh;
+    mesh.draw();
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_LIGHTING);
+}
+
+}  // namespace cg::render

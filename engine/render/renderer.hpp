@@ -1,0 +1,49 @@
+#pragma once
+// Draws evaluated frames of one Scene with OpenGL's fixed-function pipeline fed from VBOs: the
+// only code that calls GL (with gpu_mesh / gpu_texture). The window and the headless path use it
+// unchanged, so a frame at time t looks the same in both.
+//
+// Contract: construct and use only with a current GL context (2.1 compatibility or later); the
+// Scene must outlive the Renderer. Each distinct mesh and texture is uploaded once, however many
+// models use it.
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "anim/evaluate.hpp"
+#include "render/gpu_mesh.hpp"
+#include "render/gpu_texture.hpp"
+#include "render/options.hpp"
+#include "render/view_setup.hpp"
+#include "scene/scene.hpp"
+
+namespace cg::render {
+
+class Renderer {
+ public:
+  explicit Renderer(const scene::Scene& scene);
+
+  // Clears the viewport and draws `frame` (the scene evaluated at some t).
+  void draw(const anim::Frame& frame, const ViewSetup& view, const RenderOptions& options);
+
+  // Things the renderer had to drop (e.g. lights beyond what GL offers), once each.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  std::size_t uploaded_mesh_count() const { return meshes_.size(); }
+  std::size_t uploaded_texture_count() const { return textures_.size(); }
+
+ private:
+  void set_up_lights(bool lit);
+  void draw_axes() const;
+  void draw_paths(const anim::Frame& frame, const glm::mat4& view);
+  void draw_models(const anim::Frame& frame, const glm::mat4& view, const RenderOptions& options,
+                   bool lit);
+
+  const scene::Scene& scene_;
+  std::vector<GpuMesh> meshes_;
+  std::vector<GpuTexture> textures_;
+  std::unordered_map<const scene::TimedTranslate*, std::vector<glm::vec3>> path_lines_;
+  std::vector<std::string> warnings_;
+  int max_lights_ = 8;
+};
+
+}  // namespace cg::render

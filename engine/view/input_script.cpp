@@ -1,0 +1,116 @@
+#include "view/input_script.hpp"
+
+#include <sstream>
+
+#include "cg/error.hpp"
+#include "cg/text.hpp"
+
+namespace cg::view {
+
+namespace {
+
+struct KeyName {
+  bool special = false;
+  char key = 0;
+  SpecialKey special_key = SpecialKey::kNone;
+};
+
+bool parse_key(const std::string& word, KeyName& out) {
+  static const std::pair<const char*, SpecialKey> specials[] = {
+      {"left", SpecialKey::kLeft}, {"right", SpecialKey::kRight}, {"up", SpecialKey::kUp},
+      {"down", SpecialKey::kDown}, {"f1", SpecialKey::kF1}};
+  for (const auto& [name, key] : specials)
+    if (iequals(word, name)) return out = {true, 0, key}, true;
+  if (iequals(word, "space")) return out = {false, ' ', SpecialKey::kNone}, true;
+  if (iequals(word, "esc") || iequals(word, "escape")) return out = {false, 27, SpecialKey::kNone}, true;
+  if (word.size() == 1) {
+    char c = word[0];
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    return out = {false, c, SpecialKey::kNone}, true;
+  }
+  return false;
+}
+
+InputEvent key_event(const KeyName& k, bool down) {
+  return k.special ? InputEvent::special_event(k.special_key, down) : InputEvent::key_event(k.key, down);
+}
+
+}  // namespace
+
+std::vector<ScriptStep> parse_input_script(const std::string& text, const std::string& name) {
+  std::vector<ScriptStep> steps;
+  std::istringstream in(text);
+  std::string raw;
+  int line = 0;
+  while (std::getline(in, raw)) {
+    ++line;
+    const auto hash = raw.find('#');
+    std::istringstream words(std::string(trim(raw.substr(0, hash))));
+    std::string command;
+    if (!(words >> command)) continue;
+    std::vector<std::string> args;
+    for (std::string w; words >> w;) args.push_back(w);
+    const SourcePos where{name, line};
+    auto need = [&](std::size_t n, const char* shape) {
+      if (args.size() != n) throw UserError(where, command + " takes " + shape);
+    };
+    auto number = [&](const std::string& s) {
+      auto v = parse_double(s);
+      if (!v) throw UserError(where, "expected a number, got " + quoted(s));
+      return *v;
+    };
+    auto integer = [&](const std::string& s) {
+      auto v = parse_int(s);
+      if (!v || *v < -100000 || *v > 100000) throw UserError(where, "expected a pixel coordinate, got " + quoted(s));
+      return static_cast<int>(*v);
+    };
+    auto push_event = [&](const InputEvent& e) {
+      ScriptStep s;
+      s.event = e, s.line = line;
+      steps.push_back(s);
+    };
+    if (command == "key" || command == "press" || command == "release") {
+      need(1, "one key name (a letter, space, esc, left, right, up, down, f1)");
+      KeyName k;
+      if (!parse_key(args[0], k)) throw UserError(where, "unknown key " + quoted(args[0]));
+      if (command != "release") push_event(key_event(k, true));
+      if (command != "press") push_event(key_event(k, false));
+    } else if (command == "drag") {
+      need(4, "x0 y0 x1 y1");
+      const int x0 = integer(args[0]), y0 = integer(args[1]), x1 = integer(args[2]), y1 = integer(args[3]);
+      push_event(InputEvent::mouse_button(MouseButton::kLeft, true, x0, y0));
+      push_event(InputEvent::mouse_move(x1, y1));
+      push_event(InputEvent::mouse_button(MouseButton::kLeft, false, x1, y1));
+    } else if (command == "wheel") {
+      need(1, "a step count (+ zooms in)");
+      const int steps_count = integer(args[0]);
+      for (int i = 0; i < (steps_count < 0 ? -steps_count : steps_count); ++i)
+        push_event(InputEvent::wheel_event(steps_count > 0 ? 1 : -1));
+    } else if (command == "resize") {
+      need(2, "width height");
+      push_event(InputEvent::resize(integer(args[0]), integer(args[1])));
+    } else if (command == "advance") {
+      need(1, "seconds");
+      ScriptStep s;
+      s.kind = ScriptStep::Kind::kAdvance, s.seconds = number(args[0]), s.line = line;
+      if (s.seconds < 0 || s.seconds > 1e6) throw UserError(where, "advance needs seconds in [0, 1e6]");
+      steps.push_back(s);
+    } else if (command == "screenshot") {
+      need(1, "a PNG file name");
+      ScriptStep s;
+      s.kind = ScriptStep::Kind::kScreenshot, s.path = args[0], s.line = line;
+      steps.push_back(s);
+    } else if (command == "quit") {
+      need(0, "no arguments");
+      ScriptStep s;
+      s.kind = ScriptStep::Kind::kQuit, s.line = line;
+      steps.push_back(s);
+    } else {
+      throw UserError(where, "unknown script command " + quoted(command) +
+                                 " (key, press, release, drag, wheel, resize, advance, screenshot, quit)");
+    }
+  }
+  return steps;
+}
+
+}  // namespace cg::view

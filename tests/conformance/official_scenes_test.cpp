@@ -1,0 +1,150 @@
+// Conformance with the course staff's screenshots (../shared/official). Each scene is rendered at
+// 512x512 with models made by our generator (the commands of official/README.md) and compared
+// with the staff's PNG cropped to its drawing area.
+//
+// Phases 1-3 are white wireframes on black: rasterisation differs between the staff's driver and
+// llvmpipe, so the metric is tolerant: the F-score of drawn pixels within 2 px of a drawn pixel of
+// the other image (support/image_compare.hpp). Threshold: kMinWireF below.
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "platform/headless_renderer.hpp"
+#include "scene/scene.hpp"
+#include "support/image_compare.hpp"
+#include "support/paths.hpp"
+#include "support/process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Chosen from the measured scores (see the table this test prints): every scene scores above
+// 0.90 when drawn right, while a wrong convention (a model mirrored, rotated the wrong way,
+// scaled before instead of after translating) drops a scene below 0.6.
+constexpr double kMinWireF = 0.85;
+
+struct Generated {
+  const char* file;
+  std::vector<std::string> args;
+};
+
+// official/README.md's table (the teapot uses the staff's own patch file).
+std::vector<Generated> models(const std::string& official) {
+  return {{"cone_1_2_4_3.3d", {"cone", "1", "2", "4", "3"}},
+          {"sphere_1_10_10.3d", {"sphere", "1", "10", "10"}},
+          {"sphere_1_8_8.3d", {"sphere", "1", "8", "8"}},
+          {"box_2_3.3d", {"box", "2", "3"}},
+          {"plane_2_3.3d", {"plane", "2", "3"}},
+          {"bezier_10.3d", {"patch", official + "/phase_3/teapot.patch", "10"}}};
+}
+
+class Official : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    if (!cg::test::official_available()) return;
+    folder_ = new std::string(cg::test::scratch_dir("conformance"));
+    for (const Generated& m : models(cg::test::official_dir())) {
+      std::vector<std::string> argv = {CG_GENERATOR_EXE};
+      argv.insert(argv.end(), m.args.begin(), m.args.end());
+      argv.push_back(m.file);
+      const auto r = cg::test::run_process(argv, *folder_);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+    }
+  }
+  static void TearDownTestSuite() {
+    delete folder_;
+    folder_ = nullptr;
+    std::printf("\n%-10s %9s %9s %9s %8s %8s  %s\n", "scene", "precision", "recall", "F", "ours",
+                "theirs", "note");
+    for (const auto& [name, row] : table()) std::printf("%s\n", row.c_str());
+  }
+  void SetUp() override {
+    if (!cg::test::official_available())
+      GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir()
+                   << " (they live in ../shared/official beside the project, as in CI)";
+  }
+
+  // Loads official/<phase>/<name>.xml through a copy beside the generated models.
+  static cg::scene::Scene load(const std::string& phase, const std::string& name) {
+    const fs::path from = fs::path(cg::test::official_dir()) / phase / (name + ".xml");
+    const fs::path to = fs::path(*folder_) / (name + ".xml");
+    fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+    return cg::scene::load_scene(to.string());
+  }
+  static cg::Image staff_picture(const std::string& phase, const std::string& png) {
+    const cg::Image window = cg::read_image(cg::test::official_dir() + "/" + phase + "/" + png);
+    return cg::test::crop(window, 1, 31, 512, 512);
+  }
+  static std::map<std::string, std::string>& table() {
+    static std::map<std::string, std::string> rows;
+    return rows;
+  }
+  static void record(const std::string& name, const cg::test::WireScore& s, const std::string& note = "") {
+    char row[256];
+    std::snprintf(row, sizeof row, "%-10s %9.3f %9.3f %9.3f %8ld %8ld  %s", name.c_str(), s.precision,
+                  s.recall, s.f_score, s.ours, s.theirs, note.c_str());
+    table()[name] = row;
+  }
+  static cg::render::RenderOptions wire_options(bool curves) {
+    cg::render::RenderOptions o;
+    o.wireframe = true;
+    o.axes = true;
+    o.curves = curves;
+    return o;
+  }
+  static void check_static(const std::string& phase, const std::string& name) {
+    const auto scene = load(phase, name);
+    cg::platform::HeadlessRenderer renderer(scene, 512, 512);
+    const cg::Image ours = renderer.render(0.0, wire_options(phase == "phase_3"));
+    const auto score = cg::test::wire_score(ours, staff_picture(phase, name + ".png"));
+    record(name, score);
+    if (score.f_score < kMinWireF) {
+      const fs::path out = fs::path(cg::test::binary_dir()) / "test-output" / "conformance";
+      fs::create_directories(out);
+      cg::write_png((out / (name + "-ours.png")).string(), ours);
+      cg::write_png((out / (name + "-staff.png")).string(), staff_picture(phase, name + ".png"));
+    }
+    EXPECT_GE(score.f_score, kMinWireF) << name << ": images in <build>/test-output/conformance";
+  }
+
+  static std::string* folder_;
+};
+std::string* Official::folder_ = nullptr;
+
+TEST_F(Official, test_1_1) { check_static("phase_1", "test_1_1"); }
+TEST_F(Official, test_1_2) { check_static("phase_1", "test_1_2"); }
+TEST_F(Official, test_1_3) { check_static("phase_1", "test_1_3"); }
+TEST_F(Official, test_1_4) { check_static("phase_1", "test_1_4"); }
+TEST_F(Official, test_1_5) { check_static("phase_1", "test_1_5"); }
+TEST_F(Official, test_2_1) { check_static("phase_2", "test_2_1"); }
+TEST_F(Official, test_2_2) { check_static("phase_2", "test_2_2"); }
+TEST_F(Official, test_2_3) { check_static("phase_2", "test_2_3"); }
+TEST_F(Official, test_2_4) { check_static("phase_2", "test_2_4"); }
+TEST_F(Official, test_3_2) { check_static("phase_3", "test_3_2"); }
+
+// test_3_1 is animated and the moment of its screenshot is unknown: search the scene's whole
+// cycle (the 10 s path and the 3 s turn repeat together every 30 s) for the best-matching time.
+TEST_F(Official, test_3_1_at_its_best_matching_time) {
+  const auto scene = load("phase_3", "test_3_1");
+  const cg::Image staff = staff_picture("phase_3", "test_3_1.png");
+  cg::platform::HeadlessRenderer renderer(scene, 512, 512);
+  const auto options = wire_options(true);
+  double best_t = 0;
+  cg::test::WireScore best;
+  auto consider = [&](double t) {
+    const auto s = cg::test::wire_score(renderer.render(t, options), staff);
+    if (s.f_score > best.f_score) best = s, best_t = t;
+  };
+  for (double t = 0; t < 30.0; t += 0.1) consider(t);
+  const double coarse = best_t;
+  for (double t = coarse - 0.1; t <= coarse + 0.1; t += 0.01) consider(t);
+  char note[64];
+  std::snprintf(note, sizeof note, "best t = %.2f s", best_t);
+  record("test_3_1", best, note);
+  EXPECT_GE(best.f_score, kMinWireF) << "best time " << best_t;
+}
+
+}  // namespace

@@ -1,0 +1,25 @@
+<world>
+    <window width="256" height="256" />
+    <camera>
+        <position x="2.6" y="2.6" z="4.0" />
+        <lookAt x="0" y="0" z="0" />
+        <up x="0" y="1" z="0" />
+        <projection fov="45" near="0.5" far="50" />
+    </camera>
+    <lights>
+        <light type="directional" dirx="0.5" diry="1" dirz="0.8" />
+    </lights>
+    <group>
+        <transform>
+            <rotate angle="20" x="1" y="0" z="0" />
+        </transform>
+        <models>
+            <model file="ring.3d">
+                <color>
+                    <diffuse R="70" G="140" B="230" />
+                    <ambient R="15" G="25" B="45" />
+                </color>
+            </model>
+        </models>
+    </group>
+</world>

@@ -1,0 +1,114 @@
+// Golden-image tests: scenes of the project's own (tests/data/golden_scenes) rendered through
+// OSMesa and compared with reviewed PNGs (tests/golden) by the rule in support/image_compare.hpp.
+#include <gtest/gtest.h>
+
+#include "platform/headless_renderer.hpp"
+#include "scene/scene.hpp"
+#include "support/image_compare.hpp"
+#include "support/model_fixtures.hpp"
+#include "support/paths.hpp"
+
+namespace {
+
+using cg::render::RenderOptions;
+
+class Golden : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    folder_ = new std::string(cg::test::scratch_dir("golden"));
+    cg::test::write_test_models(*folder_);
+  }
+  static void TearDownTestSuite() { delete folder_; }
+
+  static cg::scene::Scene load(const std::string& name) {
+    return cg::scene::load_scene(cg::test::copy_golden_scene(name, *folder_));
+  }
+  static cg::Image render(const cg::scene::Scene& scene, double t, const RenderOptions& options) {
+    cg::platform::HeadlessRenderer renderer(scene, scene.window.width, scene.window.height);
+    return renderer.render(t, options);
+  }
+  static void expect_golden(const std::string& scene_name, const std::string& golden_name, double t,
+                            const RenderOptions& options) {
+    const auto scene = load(scene_name);
+    const std::string problem = cg::test::check_golden(golden_name, render(scene, t, options));
+    EXPECT_EQ(problem, "");
+  }
+
+  static std::string* folder_;
+};
+std::string* Golden::folder_ = nullptr;
+
+RenderOptions filled() { return RenderOptions{}; }
+RenderOptions wire() {
+  RenderOptions o;
+  o.wireframe = true;
+  return o;
+}
+
+TEST_F(Golden, plane_filled) { expect_golden("primitive_plane", "plane", 0, filled()); }
+TEST_F(Golden, box_filled) { expect_golden("primitive_box", "box", 0, filled()); }
+TEST_F(Golden, sphere_filled) { expect_golden("primitive_sphere", "sphere", 0, filled()); }
+TEST_F(Golden, sphere_wireframe) { expect_golden("primitive_sphere", "sphere_wire", 0, wire()); }
+TEST_F(Golden, cone_filled) { expect_golden("primitive_cone", "cone", 0, filled()); }
+TEST_F(Golden, cylinder_filled) { expect_golden("primitive_cylinder", "cylinder", 0, filled()); }
+TEST_F(Golden, torus_filled) { expect_golden("primitive_torus", "torus", 0, filled()); }
+TEST_F(Golden, ring_filled_both_faces) {
+  RenderOptions o;
+  o.cull_back_faces = true;  // the ring has both faces of its own: culling must not hide either
+  expect_golden("primitive_ring", "ring", 0, o);
+}
+TEST_F(Golden, teapot_filled) { expect_golden("primitive_teapot", "teapot", 0, filled()); }
+TEST_F(Golden, teapot_wireframe) { expect_golden("primitive_teapot", "teapot_wire", 0, wire()); }
+TEST_F(Golden, nested_transforms) { expect_golden("nested_transforms", "nested_transforms", 0, filled()); }
+
+TEST_F(Golden, animated_at_three_times) {
+  RenderOptions o;
+  o.curves = true;
+  o.axes = true;
+  const auto scene = load("animated");
+  cg::platform::HeadlessRenderer renderer(scene, scene.window.width, scene.window.height);
+  for (double t : {0.0, 1.25, 3.1}) {
+    const std::string name = "animated_t" + std::to_string(static_cast<int>(t * 100));
+    EXPECT_EQ(cg::test::check_golden(name, renderer.render(t, o)), "") << "t=" << t;
+  }
+}
+
+TEST_F(Golden, wireframe_box_with_axes) {
+  RenderOptions o = wire();
+  o.axes = true;
+  expect_golden("wire_box_axes", "wire_box_axes", 0, o);
+}
+
+// The comparison must bite: visible changes fail it.
+TEST_F(Golden, comparison_fails_when_the_model_moves_a_few_pixels) {
+  auto scene = load("primitive_sphere");
+  const cg::Image expected = render(scene, 0, filled());
+  // At this camera 0.03 units is about 3 pixels.
+  scene.groups[0].transforms.push_back({cg::scene::Translate{{0.03f, 0.0f, 0.0f}}, {}});
+  const cg::Image moved = render(scene, 0, filled());
+  const auto diff = cg::test::golden_diff(moved, expected);
+  EXPECT_FALSE(cg::test::golden_matches(diff, expected.width, expected.height))
+      << diff.differing_pixels << " pixels differ";
+}
+
+TEST_F(Golden, comparison_fails_when_a_colour_is_10_of_255_off) {
+  auto scene = load("primitive_sphere");
+  const cg::Image expected = render(scene, 0, filled());
+  scene.groups[0].models[0].material.diffuse.r += 10.0f / 255.0f;
+  scene.groups[0].models[0].material.ambient.r += 10.0f / 255.0f;
+  const cg::Image changed = render(scene, 0, filled());
+  const auto diff = cg::test::golden_diff(changed, expected);
+  EXPECT_FALSE(cg::test::golden_matches(diff, expected.width, expected.height))
+      << diff.differing_pixels << " pixels differ";
+}
+
+TEST_F(Golden, the_same_time_renders_the_same_frame) {
+  const auto scene = load("animated");
+  cg::platform::HeadlessRenderer renderer(scene, 128, 128);
+  const cg::Image first = renderer.render(2.0, filled());
+  renderer.render(0.3, filled());
+  const cg::Image again = renderer.render(2.0, filled());
+  EXPECT_EQ(first.pixels, again.pixels);
+}
+
+}  // namespace

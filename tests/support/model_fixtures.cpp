@@ -1,0 +1,34 @@
+#include "support/model_fixtures.hpp"
+
+#include <filesystem>
+
+#include "cg/model_io.hpp"
+#include "cg/patch.hpp"
+#include "primitives/primitives.hpp"
+#include "support/paths.hpp"
+
+namespace cg::test {
+
+void write_test_models(const std::string& folder) {
+  namespace p = cg::primitives;
+  auto out = [&](const char* name) { return folder + "/" + name; };
+  write_model_file(out("plane.3d"), p::plane(2, 4), ModelFormat::kTriangles);
+  write_model_file(out("box.3d"), p::box(1, 3), ModelFormat::kTriangles);
+  write_model_file(out("sphere.3d.indexed"), p::sphere(1, 24, 16), ModelFormat::kIndexed);
+  write_model_file(out("cone.3d"), p::cone(1, 2, 16, 4), ModelFormat::kTriangles);
+  write_model_file(out("cylinder.3d"), p::cylinder(0.8f, 2, 16, 3), ModelFormat::kTriangles);
+  write_model_file(out("torus.3d"), p::torus(1, 0.35f, 32, 16), ModelFormat::kTriangles);
+  write_model_file(out("ring.3d"), p::ring(1.2f, 2, 48), ModelFormat::kTriangles);
+  const PatchSet teapot = read_patch_file(source_dir() + "/examples/teapot.patch");
+  write_model_file(out("teapot.3d.indexed"), tessellate(teapot, 10), ModelFormat::kIndexed);
+}
+
+std::string copy_golden_scene(const std::string& name, const std::string& folder) {
+  namespace fs = std::filesystem;
+  const fs::path from = fs::path(source_dir()) / "tests" / "data" / "golden_scenes" / (name + ".xml");
+  const fs::path to = fs::path(folder) / (name + ".xml");
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+  return to.string();
+}
+
+}  // namespace cg::test
