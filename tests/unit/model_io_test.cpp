@@ -1,0 +1,306 @@
+// Model files: every written format reads back bit for bit, the legacy form reads, the form is
+// told by content, and malformed files are refused with their line.
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cg/error.hpp"
+#include "cg/model_io.hpp"
+#include "cg/text.hpp"
+#include "primitives/primitives.hpp"
+#include "support/paths.hpp"
+
+namespace {
+
+// A mesh whose floats are hard to print: subnormals, extremes, many digits, negative zero's
+// neighbours, and values whose shortest form needs 9 significant digits.
+cg::Mesh awkward_mesh() {
+  cg::Mesh mesh;
+  const float values[] = {0.1f,
+                          -1.0f / 3.0f,
+                          std::numeric_limits<float>::min(),
+                          std::numeric_limits<float>::denorm_min(),
+                          std::numeric_limits<float>::max(),
+                          -std::numeric_limits<float>::max(),
+                          16777217.0f,
+                          1e-30f,
+                          123456.789f,
+                          std::nextafter(1.0f, 2.0f),
+                          std::nextafter(1.0f, 0.0f),
+                          0.0f,
+                          3.14159274f,
+                          -2.5e-8f,
+                          7.0f,
+                          1e20f};
+  const int n = static_cast<int>(std::size(values));
+  for (int k = 0; k < 12; ++k) {
+    auto f = [&](int o) { return values[(k * 5 + o) % n]; };
+    mesh.vertices.push_back({{f(0), f(1), f(2)}, {f(3), f(4), f(5)}, {f(6), f(7)}});
+  }
+  mesh.indices = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 2, 5, 8};
+  return mesh;
+}
+
+void expect_same_floats(const cg::Mesh& a, const cg::Mesh& b) {
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (std::size_t k = 0; k < a.vertices.size(); ++k)
+    ASSERT_EQ(std::memcmp(&a.vertices[k], &b.vertices[k], sizeof(cg::Vertex)), 0) << "vertex " << k;
+}
+
+std::string write_and_read_text(const cg::Mesh& mesh, cg::ModelFormat format, const std::string& name) {
+  const std::string path = cg::test::scratch_dir("model_io_" + name) + "/" + name;
+  cg::write_model_file(path, mesh, format);
+  return cg::read_file(path);
+}
+
+cg::Mesh round_trip(const cg::Mesh& mesh, cg::ModelFormat format, const std::string& name) {
+  return cg::parse_model(write_and_read_text(mesh, format, name), name);
+}
+
+std::string parse_error(const std::string& text) {
+  try {
+    cg::parse_model(text, "m.3d");
+  } catch (const cg::UserError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// ---- round trips ------------------------------------------------------------------------------
+
+TEST(ModelIo, indexed_round_trip_is_bit_exact) {
+  const cg::Mesh mesh = awkward_mesh();
+  const cg::Mesh back = round_trip(mesh, cg::ModelFormat::kIndexed, "a.3d.indexed");
+  EXPECT_TRUE(back.indexed());
+  EXPECT_EQ(back.indices, mesh.indices);
+  EXPECT_EQ(back.attributes, cg::kAllAttributes);
+  expect_same_floats(back, mesh);
+}
+
+TEST(ModelIo, triangle_list_round_trip_is_bit_exact) {
+  const cg::Mesh mesh = awkward_mesh();
+  const cg::Mesh back = round_trip(mesh, cg::ModelFormat::kTriangles, "a.3d");
+  EXPECT_FALSE(back.indexed());
+  expect_same_floats(back, cg::expand(mesh));
+}
+
+TEST(ModelIo, obj_round_trip_is_bit_exact) {
+  const cg::Mesh mesh = awkward_mesh();
+  const cg::Mesh back = round_trip(mesh, cg::ModelFormat::kObj, "a.obj");
+  EXPECT_EQ(back.attributes, cg::kAllAttributes);
+  // The reader shares corners that use the same v/vt/vn triple: same triangles, same vertices.
+  ASSERT_EQ(back.triangle_count(), mesh.triangle_count());
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(back.corner(t, c), mesh.corner(t, c)) << t << " " << c;
+}
+
+TEST(ModelIo, every_primitive_round_trips_in_every_format) {
+  for (const cg::Mesh& mesh : {cg::primitives::sphere(1, 10, 10), cg::primitives::box(2, 3),
+                               cg::primitives::torus(2, 0.5f, 7, 5)})
+    for (auto [format, name] : {std::pair{cg::ModelFormat::kIndexed, "p.3d.indexed"},
+                                std::pair{cg::ModelFormat::kTriangles, "p.3d"},
+                                std::pair{cg::ModelFormat::kObj, "p.obj"}}) {
+      const cg::Mesh back = round_trip(mesh, format, name);
+      ASSERT_EQ(back.triangle_count(), mesh.triangle_count()) << name;
+      for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(back.corner(t, c), mesh.corner(t, c)) << name;
+    }
+}
+
+TEST(ModelIo, position_only_mesh_keeps_its_attributes) {
+  cg::Mesh mesh = cg::expand(cg::primitives::plane(2, 1));
+  mesh.attributes = cg::kPosition;
+  const std::string text = write_and_read_text(mesh, cg::ModelFormat::kTriangles, "pos.3d");
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "#cg3d version=1 layout=triangles vertices=6 triangles=2 attributes=position");
+  const cg::Mesh back = cg::parse_model(text, "pos.3d");
+  EXPECT_EQ(back.attributes, cg::kPosition);
+  for (std::size_t k = 0; k < mesh.vertices.size(); ++k)
+    EXPECT_EQ(back.vertices[k].position, mesh.vertices[k].position);
+}
+
+TEST(ModelIo, header_names_layout_counts_and_attributes) {
+  const std::string text =
+      write_and_read_text(cg::primitives::plane(2, 1), cg::ModelFormat::kIndexed, "h.3d.indexed");
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "#cg3d version=1 layout=indexed vertices=4 triangles=2 attributes=position,normal,texcoord");
+  EXPECT_NE(text.find("\n0 1 3\n"), std::string::npos) << text;  // one triangle a line
+  EXPECT_EQ(text.find("-0"), std::string::npos) << "negative zero is written as 0";
+}
+
+TEST(ModelIo, failed_write_leaves_no_file_and_names_the_path) {
+  const std::string path = cg::test::scratch_dir("model_io_unwritable") + "/missing/dir/x.3d";
+  try {
+    cg::write_model_file(path, cg::primitives::plane(1, 1), cg::ModelFormat::kTriangles);
+    FAIL() << "no error";
+  } catch (const cg::UserError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+// ---- telling the form by content --------------------------------------------------------------
+
+TEST(ModelIo, form_is_told_by_content_not_name) {
+  const cg::Mesh mesh = cg::primitives::box(1, 2);
+  // An indexed file named like a triangle list, and the reverse, and OBJ named .3d.
+  EXPECT_TRUE(cg::parse_model(write_and_read_text(mesh, cg::ModelFormat::kIndexed, "i.3d"), "x.3d").indexed());
+  EXPECT_FALSE(
+      cg::parse_model(write_and_read_text(mesh, cg::ModelFormat::kTriangles, "t.3d"), "x.3d.indexed").indexed());
+  EXPECT_EQ(cg::parse_model(write_and_read_text(mesh, cg::ModelFormat::kObj, "o.obj"), "x.3d").triangle_count(),
+            mesh.triangle_count());
+}
+
+TEST(ModelIo, format_for_path_follows_extension_and_flag) {
+  EXPECT_EQ(cg::format_for_path("a.obj", false), cg::ModelFormat::kObj);
+  EXPECT_EQ(cg::format_for_path("a.OBJ", true), cg::ModelFormat::kObj);
+  EXPECT_EQ(cg::format_for_path("a.3d", false), cg::ModelFormat::kTriangles);
+  EXPECT_EQ(cg::format_for_path("a.3d", true), cg::ModelFormat::kIndexed);
+  EXPECT_EQ(cg::format_for_path("a.3d.indexed", false), cg::ModelFormat::kIndexed);
+}
+
+// ---- the legacy form --------------------------------------------------------------------------
+
+TEST(ModelIo, legacy_with_count_line_reads) {
+  const cg::Mesh m = cg::parse_model("3\n0 0 0\n1 0 0\n0 1 0\n", "old.3d");
+  ASSERT_EQ(m.vertices.size(), 3u);
+  EXPECT_FALSE(m.indexed());
+  EXPECT_EQ(m.attributes, cg::kPosition);
+  EXPECT_EQ(m.vertices[1].position, glm::vec3(1, 0, 0));
+}
+
+TEST(ModelIo, legacy_without_count_line_reads_with_crlf_and_tabs) {
+  const cg::Mesh m = cg::parse_model("0 0 0\r\n1\t0 0\r\n0 1 0\r\n\r\n-1 -1 -1\n1.5 1 1\n1 1 1e-3\n", "old.3d");
+  ASSERT_EQ(m.triangle_count(), 2u);
+  EXPECT_EQ(m.vertices[5].position, glm::vec3(1, 1, 1e-3f));
+}
+
+TEST(ModelIo, legacy_with_eight_numbers_reads_normals_and_uv) {
+  const cg::Mesh m = cg::parse_model("0 0 0 0 1 0 0 0\n1 0 0 0 1 0 1 0\n0 0 -1 0 1 0 0 1\n", "old.3d");
+  EXPECT_EQ(m.attributes, cg::kAllAttributes);
+  EXPECT_EQ(m.vertices[2].uv, glm::vec2(0, 1));
+}
+
+TEST(ModelIo, legacy_errors_name_the_line) {
+  EXPECT_NE(parse_error("6\n0 0 0\n1 0 0\n0 1 0\n").find("says 6 vertices, the file has 3"), std::string::npos);
+  EXPECT_NE(parse_error("0 0 0\n1 0 0\n").find("not a multiple of 3"), std::string::npos);
+  EXPECT_NE(parse_error("0 0 0\n1 0\n0 1 0\n").find("m.3d:2:"), std::string::npos);
+  EXPECT_NE(parse_error("0 0 0\n1 x 0\n0 1 0\n").find("m.3d:2: expected a finite number, got \"x\""),
+            std::string::npos);
+}
+
+// ---- errors -----------------------------------------------------------------------------------
+
+const std::string kHeader = "#cg3d version=1 layout=indexed vertices=3 triangles=1 attributes=position\n";
+
+TEST(ModelIo, valid_small_indexed_text_parses) {
+  const cg::Mesh m = cg::parse_model(kHeader + "0 0 0\n1 0 0\n0 1 0\n0 1 2\n", "m.3d");
+  EXPECT_EQ(m.indices, (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
+TEST(ModelIo, empty_file_is_an_error) {
+  EXPECT_EQ(parse_error(""), "m.3d: model file is empty");
+  EXPECT_EQ(parse_error("\n \r\n\t\n"), "m.3d: model file is empty");
+}
+
+TEST(ModelIo, truncated_file_names_the_line_where_it_ends) {
+  const std::string e = parse_error(kHeader + "0 0 0\n1 0 0\n0 1 0\n");
+  EXPECT_NE(e.find("m.3d:4: file ends early"), std::string::npos) << e;
+  const std::string v = parse_error(kHeader + "0 0 0\n1 0 0\n");
+  EXPECT_NE(v.find("file ends early: expected 3 vertices"), std::string::npos) << v;
+}
+
+TEST(ModelIo, non_number_names_line_and_value) {
+  const std::string e = parse_error(kHeader + "0 0 0\n1 zero 0\n0 1 0\n0 1 2\n");
+  EXPECT_NE(e.find("m.3d:3: expected a finite number, got \"zero\""), std::string::npos) << e;
+}
+
+TEST(ModelIo, nan_and_infinity_are_refused) {
+  for (const char* bad : {"nan", "NaN", "inf", "-inf", "1e999"}) {
+    const std::string e = parse_error(kHeader + "0 0 0\n1 " + bad + " 0\n0 1 0\n0 1 2\n");
+    EXPECT_NE(e.find("m.3d:3:"), std::string::npos) << bad << ": " << e;
+  }
+}
+
+TEST(ModelIo, index_out_of_range_is_refused) {
+  const std::string e = parse_error(kHeader + "0 0 0\n1 0 0\n0 1 0\n0 1 3\n");
+  EXPECT_NE(e.find("m.3d:5: vertex index 3 out of range"), std::string::npos) << e;
+  EXPECT_NE(parse_error(kHeader + "0 0 0\n1 0 0\n0 1 0\n0 -1 2\n").find("m.3d:5:"), std::string::npos);
+}
+
+TEST(ModelIo, wrong_number_of_fields_is_refused) {
+  EXPECT_NE(parse_error(kHeader + "0 0 0 0\n1 0 0\n0 1 0\n0 1 2\n").find("m.3d:2: vertex line needs 3 numbers, has 4"),
+            std::string::npos);
+  EXPECT_NE(parse_error(kHeader + "0 0 0\n1 0 0\n0 1 0\n0 1\n").find("m.3d:5: triangle line needs three"),
+            std::string::npos);
+  EXPECT_NE(parse_error(kHeader + "0 0 0\n1 0 0\n0 1 0\n0 1 2\n0 1 2\n").find("m.3d:6: unexpected data"),
+            std::string::npos);
+}
+
+TEST(ModelIo, triangle_list_header_must_have_three_vertices_a_triangle) {
+  const std::string e =
+      parse_error("#cg3d version=1 layout=triangles vertices=4 triangles=1 attributes=position\n");
+  EXPECT_NE(e.find("m.3d:1: layout=triangles needs vertices = 3 x triangles"), std::string::npos) << e;
+}
+
+TEST(ModelIo, header_lying_about_huge_counts_is_refused_before_allocating) {
+  // These would need terabytes if believed; the reader must refuse from the file's size alone.
+  for (const char* header :
+       {"#cg3d version=1 layout=indexed vertices=999999999999 triangles=1 attributes=position\n",
+        "#cg3d version=1 layout=indexed vertices=3 triangles=999999999999 attributes=position\n",
+        "#cg3d version=1 layout=triangles vertices=2999999999997 triangles=999999999999 attributes=position\n",
+        "#cg3d version=1 layout=indexed vertices=9223372036854775807 triangles=1 attributes=position\n"}) {
+    const std::string e = parse_error(std::string(header) + "0 0 0\n1 0 0\n0 1 0\n0 1 2\n");
+    EXPECT_NE(e.find("m.3d:1:"), std::string::npos) << header << e;
+  }
+  EXPECT_NE(parse_error("#cg3d version=1 layout=indexed vertices=99999999999999999999 triangles=1\n").find("m.3d:1:"),
+            std::string::npos);
+}
+
+TEST(ModelIo, bad_headers_are_refused) {
+  EXPECT_NE(parse_error("#cg3d version=2 layout=indexed vertices=0 triangles=0\n").find("unsupported format version"),
+            std::string::npos);
+  EXPECT_NE(parse_error("#cg3d version=1 layout=strips vertices=0 triangles=0\n").find("layout must be"),
+            std::string::npos);
+  EXPECT_NE(parse_error("#cg3d version=1 layout=indexed vertices=0\n").find("header needs"), std::string::npos);
+  EXPECT_NE(parse_error("#cg3d version=1 layout=indexed vertices=-3 triangles=0\n").find("must be a count"),
+            std::string::npos);
+  EXPECT_NE(parse_error("#cg3d version=1 layout=indexed vertices=0 triangles=0 attributes=colour\n")
+                .find("unknown attribute \"colour\""),
+            std::string::npos);
+}
+
+TEST(ModelIo, binary_garbage_is_refused_without_crashing) {
+  std::string garbage;
+  std::uint32_t x = 12345;
+  for (int k = 0; k < 4096; ++k) {
+    x = x * 1664525u + 1013904223u;
+    garbage += static_cast<char>(x >> 24);
+  }
+  EXPECT_FALSE(parse_error(garbage).empty());
+  std::string no_nul = garbage;
+  for (char& c : no_nul)
+    if (c == '\0') c = '\x01';
+  EXPECT_FALSE(parse_error(no_nul).empty());
+  EXPECT_FALSE(parse_error(kHeader + no_nul).empty());
+  EXPECT_NE(parse_error(std::string("0 0 0\n\0\n", 8)).find("NUL"), std::string::npos);
+}
+
+TEST(ModelIo, obj_errors_name_the_line) {
+  EXPECT_NE(parse_error("v 0 0 0\nv 1 0 0\nf 1 2 3\n").find("m.3d:3: position index 3 out of range"),
+            std::string::npos);
+  EXPECT_NE(parse_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n").find("m.3d:4: a face needs at least three"),
+            std::string::npos);
+  EXPECT_NE(parse_error("# nothing\nv 0 0 0\n").find("no faces"), std::string::npos);
+  EXPECT_NE(parse_error("v 0 0 x\n").find("m.3d:1:"), std::string::npos);
+}
+
+TEST(ModelIo, obj_polygons_are_fanned_and_negative_indices_count_back) {
+  const cg::Mesh m = cg::parse_model("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf -4 -3 -2 -1\n", "q.obj");
+  EXPECT_EQ(m.triangle_count(), 2u);
+  EXPECT_EQ(m.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
+}
+
+}  // namespace
