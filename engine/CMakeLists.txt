@@ -45,5 +45,7 @@ target_link_libraries(cg_headless_egl PUBLIC cg_render OpenGL::EGL OpenGL::GL)
 add_library(cg_headless_osmesa STATIC platform/osmesa_context.cpp platform/headless_renderer.cpp)
 target_link_libraries(cg_headless_osmesa PUBLIC cg_render ${OSMESA_LIBRARY})
 
-add_executable(engine main.cpp cli_options.cpp headless_main.cpp platform/glut_window.cpp)
-target_link_libraries(engine PRIVATE cg_headless_egl GLUT::GLUT GLEW::GLEW OpenGL::GL)
+find_package(X11 REQUIRED)
+add_executable(engine main.cpp cli_options.cpp headless_main.cpp platform/glut_window.cpp
+  platform/display_check.cpp)
+target_link_libraries(engine PRIVATE cg_headless_egl GLUT::GLUT GLEW::GLEW OpenGL::GL X11::X11)

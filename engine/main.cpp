@@ -2,6 +2,7 @@
 // Exit status: 0 success, 1 the scene or a file it names is wrong, or rendering failed,
 // 2 bad command line.
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -9,10 +10,14 @@
 #include "cg/version.hpp"
 #include "cli_options.hpp"
 #include "headless_main.hpp"
+#include "platform/display_check.hpp"
 #include "scene/scene.hpp"
 
 int main(int argc, char** argv) {
   using namespace cg::engine;
+  // For scripts: exit 0 when a window can be opened here, 1 when not.
+  if (argc == 2 && std::string(argv[1]) == "--check-display")
+    return cg::platform::display_available() ? 0 : 1;
   EngineOptions options;
   try {
     options = parse_engine_options(std::vector<std::string>(argv + 1, argv + argc));
@@ -31,6 +36,13 @@ int main(int argc, char** argv) {
   try {
     cg::scene::Scene scene = cg::scene::load_scene(options.scene_file);
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    if (!options.headless && !cg::platform::display_available()) {
+      std::fprintf(stderr,
+                   "engine: no display to open a window on (DISPLAY=%s); use --headless --output "
+                   "FILE.png, or run under xvfb-run\n",
+                   std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "unset");
+      return 1;
+    }
     return options.headless ? run_headless(scene, options) : run_window(scene, options, argc, argv);
   } catch (const cg::UserError& e) {
     std::fprintf(stderr, "engine: %s\n", e.what());

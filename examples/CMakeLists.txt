@@ -1,1 +1,27 @@
+# The models the example scenes need, made by the generator at build time into
+# <build>/examples/ (never committed). Scenes find them there through the working directory:
+# scripts/run-demo.sh runs the engine from that folder.
+set(models_dir ${CMAKE_BINARY_DIR}/examples)
+file(MAKE_DIRECTORY ${models_dir})
 
+set(example_models)
+function(example_model output)
+  add_custom_command(
+    OUTPUT ${models_dir}/${output}
+    COMMAND generator ${ARGN} ${output}
+    WORKING_DIRECTORY ${models_dir}
+    DEPENDS generator
+    COMMENT "generator ${ARGN} ${output}"
+    VERBATIM)
+  set(example_models ${example_models} ${models_dir}/${output} PARENT_SCOPE)
+endfunction()
+
+# The solar system (examples/solar.xml)
+example_model(sun.3d sphere 1 48 32)
+example_model(planet.3d sphere 1 32 24)
+example_model(moon.3d sphere 1 16 12)
+example_model(asteroid.3d sphere 1 6 4)
+example_model(saturn_ring.3d ring 1.3 2.3 96)
+example_model(teapot.3d.indexed patch ${CMAKE_CURRENT_SOURCE_DIR}/teapot.patch 8)
+
+add_custom_target(example_models ALL DEPENDS ${example_models})

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The main job: builds everything, generates the models, and shows the solar system demo:
+# in a window where there is a display, otherwise as PNG frames rendered headlessly.
+# Extra arguments go to the engine (e.g. --size 1280x720).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${BUILD_DIR:-$root/build}
+BUILD_DIR=$build "$root/scripts/build.sh" >/dev/null
+scene=$root/examples/solar.xml
+# The models were generated into $build/examples by the build; the engine finds them through
+# the working directory.
+cd "$build/examples"
+if [ -n "${DISPLAY:-}" ] && "$build/engine/engine" --check-display 2>/dev/null; then
+  exec "$build/engine/engine" "$scene" "$@"
+fi
+frames=${DEMO_FRAMES:-100}
+out=${DEMO_OUTPUT:-$root/out/demo}
+mkdir -p "$out"
+echo "run-demo: no display here; rendering $frames frames (4 s of the scene) headlessly"
+"$build/engine/engine" "$scene" --headless --frames "$frames" --fps 25 --time 0 \
+  --curves --output "$out/solar.png" "$@"
+echo "run-demo: frames are in $out (solar_0000.png ... solar_$(printf %04d $((frames - 1))).png)"
