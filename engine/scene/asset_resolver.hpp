@@ -1,0 +1,45 @@
+#pragma once
+// Finds and loads the model and texture files a scene names.
+//
+// A relative name is looked for in the scene file's folder, then in the working directory; in
+// each, a model `x.3d` also matches `x.3d.indexed` when only that exists, and a name written with
+// Windows backslashes is also tried with slashes. An absolute name is looked for only where it
+// says. Each distinct file (by canonical path) is read once and gets one entry in
+// Scene::meshes / Scene::textures, however many models name it, under whatever spelling.
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "cg/error.hpp"
+#include "scene/scene.hpp"
+
+namespace cg::scene {
+
+class AssetResolver {
+ public:
+  // `scene` must outlive the resolver; its meshes and textures are appended to.
+  AssetResolver(const std::string& scene_file, const LoadOptions& options, Scene& scene);
+
+  // Index into Scene::meshes of the model file named `name` at `where`, reading it the first
+  // time. Throws UserError at `where` when no candidate exists (listing every place looked in)
+  // or when the file is malformed (its reader's message, prefixed with the model's name).
+  std::size_t mesh(const std::string& name, const SourcePos& where);
+  // The same for textures (read with cg::read_image).
+  int texture(const std::string& name, const SourcePos& where);
+
+ private:
+  struct Found {
+    std::string path;       // as it will be opened
+    std::string canonical;  // the dedupe key
+  };
+  Found find(const std::string& name, bool model, const SourcePos& where) const;
+  std::vector<std::string> candidates(const std::string& name, bool model) const;
+
+  std::string scene_dir_;
+  LoadOptions options_;
+  Scene& scene_;
+  std::unordered_map<std::string, std::size_t> meshes_;
+  std::unordered_map<std::string, int> textures_;
+};
+
+}  // namespace cg::scene

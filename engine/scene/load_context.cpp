@@ -1,0 +1,33 @@
+#include "scene/load_context.hpp"
+
+#include <cstdio>
+
+#include "cg/text.hpp"
+
+namespace cg::scene {
+
+void LoadContext::warn(int line, const std::string& what) const {
+  if (warnings) warnings->push_back(at(line).str() + ": warning: " + what);
+}
+
+void LoadContext::fail(int line, const std::string& what) const { throw UserError(at(line), what); }
+
+void LoadContext::unknown_element(const tinyxml2::XMLElement& e) const {
+  warn(e.GetLineNum(), "unknown element " + tag(e) + " ignored");
+}
+
+bool is(const tinyxml2::XMLElement& e, std::string_view name) { return iequals(e.Name(), name); }
+
+std::string tag(const tinyxml2::XMLElement& e) {
+  std::string out(1, '<');
+  out.append(e.Name()).push_back('>');
+  return out;
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace cg::scene

@@ -1,0 +1,40 @@
+#pragma once
+// What every part of the loader shares while one scene file loads: its name (for messages), its
+// dialect, and the warnings gathered so far.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <tinyxml2.h>
+
+#include "cg/error.hpp"
+#include "scene/scene.hpp"
+
+namespace cg::scene {
+
+struct LoadContext {
+  std::string file;
+  Dialect dialect = Dialect::kWorld;
+  std::vector<std::string>* warnings = nullptr;
+
+  SourcePos at(int line) const { return SourcePos{file, line}; }
+  SourcePos at(const tinyxml2::XMLElement& e) const { return at(e.GetLineNum()); }
+  // Appends "file:line: warning: what".
+  void warn(int line, const std::string& what) const;
+  // Throws UserError "file:line: what".
+  [[noreturn]] void fail(int line, const std::string& what) const;
+  [[noreturn]] void fail(const tinyxml2::XMLElement& e, const std::string& what) const {
+    fail(e.GetLineNum(), what);
+  }
+  // Warns "unknown element <name>" (the name as written).
+  void unknown_element(const tinyxml2::XMLElement& e) const;
+};
+
+// True when the element's name is `name`, without regard to case.
+bool is(const tinyxml2::XMLElement& e, std::string_view name);
+// "<name>" as written in the file, for messages.
+std::string tag(const tinyxml2::XMLElement& e);
+// A number as a message shows it: "60", "0.5", "1e+06".
+std::string number_text(double v);
+
+}  // namespace cg::scene

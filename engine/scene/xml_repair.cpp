@@ -1,0 +1,163 @@
+#include "scene/xml_repair.hpp"
+
+namespace cg::scene {
+
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+bool is_name_start(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == ':' ||
+         static_cast<unsigned char>(c) >= 0x80;
+}
+
+bool is_name_char(char c) {
+  return is_name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.';
+}
+
+// Copies the input to the output, mending as it goes. `line_` always counts the newlines of the
+// input consumed so far; since newlines are only ever copied, it is also the output's line.
+class Repairer {
+ public:
+  explicit Repairer(std::string_view in) : in_(in) { out_.text.reserve(in.size() + 64); }
+
+  RepairedXml run() {
+    while (pos_ < in_.size()) {
+      const std::size_t lt = in_.find('<', pos_);
+      if (lt == std::string_view::npos) {
+        copy(in_.size() - pos_);
+        break;
+      }
+      copy(lt - pos_);
+      const std::string_view rest = in_.substr(pos_);
+      if (rest.starts_with("<!--")) {
+        copy_through("-->");
+      } else if (rest.starts_with("<![CDATA[")) {
+        copy_through("]]>");
+      } else if (rest.starts_with("<?")) {
+        copy_through("?>");
+      } else if (rest.starts_with("<!") || rest.starts_with("</")) {
+        copy_through(">");
+      } else if (rest.starts_with("<>")) {
+        note(line_, "empty tag <> ignored");
+        out_.text += "  ";
+        pos_ += 2;
+      } else if (rest.size() > 1 && is_name_start(rest[1])) {
+        start_tag();
+      } else {
+        copy(1);  // a lone '<': tinyxml2 reports it
+      }
+    }
+    return std::move(out_);
+  }
+
+ private:
+  char at(std::size_t k) const { return k < in_.size() ? in_[k] : '\0'; }
+
+  void copy(std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const char c = in_[pos_ + k];
+      if (c == '\n') ++line_;
+      out_.text += c;
+    }
+    pos_ += n;
+  }
+
+  // Copies up to and including `end`, or the rest of the input when it never comes.
+  void copy_through(std::string_view end) {
+    const std::size_t found = in_.find(end, pos_ + 1);
+    copy(found == std::string_view::npos ? in_.size() - pos_ : found + end.size() - pos_);
+  }
+
+  void copy_spaces() {
+    std::size_t n = 0;
+    while (is_space(at(pos_ + n))) ++n;
+    copy(n);
+  }
+
+  void note(int line, std::string what) { out_.repairs.push_back({line, std::move(what)}); }
+
+  // From `<name` to the tag's `>`; returns early (leaving the rest to the main loop and then to
+  // tinyxml2) at anything that is not an attribute.
+  void start_tag() {
+    std::size_t n = 1;
+    while (is_name_char(at(pos_ + n))) ++n;
+    copy(n);
+    std::string unquoted;
+    int unquoted_line = 0;
+    std::size_t unquoted_index = 0;  // where its note goes, to keep notes in text order
+    for (;;) {
+      copy_spaces();
+      const char c = at(pos_);
+      if (c == '>' || (c == '/' && at(pos_ + 1) == '>') || c == '\0') break;
+      if (c == ',') {
+        note(line_, "stray ',' between attributes ignored");
+        out_.text += ' ';
+        ++pos_;
+        continue;
+      }
+      if (!is_name_start(c)) break;
+      const std::size_t name_begin = pos_;
+      std::size_t len = 0;
+      while (is_name_char(at(pos_ + len))) ++len;
+      const std::string_view name = in_.substr(name_begin, len);
+      copy(len);
+      copy_spaces();
+      if (at(pos_) != '=') break;
+      copy(1);
+      copy_spaces();
+      const char q = at(pos_);
+      if (q == '"' || q == '\'') {
+        const std::size_t close = in_.find(q, pos_ + 1);
+        if (close == std::string_view::npos) break;
+        copy(close + 1 - pos_);
+        continue;
+      }
+      std::size_t vlen = 0;
+      for (;;) {
+        const char v = at(pos_ + vlen);
+        if (v == '\0' || is_space(v) || v == '>' || v == '<' || (v == '/' && at(pos_ + vlen + 1) == '>'))
+          break;
+        ++vlen;
+      }
+      std::string_view value = in_.substr(pos_, vlen);
+      std::size_t commas = 0;
+      while (!value.empty() && value.back() == ',') {
+        value.remove_suffix(1);
+        ++commas;
+      }
+      const bool has_double = value.find('"') != std::string_view::npos;
+      if (value.empty() || (has_double && value.find('\'') != std::string_view::npos)) break;
+      const char wrap = has_double ? '\'' : '"';
+      out_.text += wrap;
+      out_.text += value;
+      out_.text += wrap;
+      if (unquoted.empty()) {
+        unquoted_line = line_;
+        unquoted_index = out_.repairs.size();
+      }
+      if (!unquoted.empty()) unquoted.push_back(' ');
+      unquoted.append(name).append("=").append(value);
+      pos_ += value.size();
+      if (commas > 0) {
+        note(line_, "stray ',' between attributes ignored");
+        out_.text.append(commas, ' ');
+        pos_ += commas;
+      }
+    }
+    if (!unquoted.empty())
+      out_.repairs.insert(out_.repairs.begin() + static_cast<std::ptrdiff_t>(unquoted_index),
+                          {unquoted_line, "attribute values without quotes read as quoted: " + unquoted});
+  }
+
+  std::string_view in_;
+  std::size_t pos_ = 0;
+  int line_ = 1;
+  RepairedXml out_;
+};
+
+}  // namespace
+
+RepairedXml repair_xml(std::string_view text) { return Repairer(text).run(); }
+
+}  // namespace cg::scene
