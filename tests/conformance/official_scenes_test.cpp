@@ -26,6 +26,16 @@ namespace fs = std::filesystem;
 // scaled before instead of after translating) drops a scene below 0.6.
 constexpr double kMinWireF = 0.85;
 
+// Phase 4 is filled and lit: the non-black areas must overlap (IoU) and, where both are drawn,
+// colours must be close (mean absolute channel difference, 0..255). Thresholds: kMinFillIoU and
+// kMaxMeanColourDifference (textured: the staff's texture filtering and teapot mapping differ, so
+// kMaxMeanColourDifferenceTextured). Measured on llvmpipe: IoU 0.97-0.99, colour 0.1-2.3, textured
+// 17.2; the same scenes without the global ambient of 1 or with normals not renormalised after
+// scaling differ by far more than these bounds.
+constexpr double kMinFillIoU = 0.95;
+constexpr double kMaxMeanColourDifference = 8.0;
+constexpr double kMaxMeanColourDifferenceTextured = 25.0;
+
 struct Generated {
   const char* file;
   std::vector<std::string> args;
@@ -60,6 +70,36 @@ class Official : public ::testing::Test {
     std::printf("\n%-10s %9s %9s %9s %8s %8s  %s\n", "scene", "precision", "recall", "F", "ours",
                 "theirs", "note");
     for (const auto& [name, row] : table()) std::printf("%s\n", row.c_str());
+    std::printf("\n%-10s %12s %16s\n", "scene", "coverage IoU", "mean colour diff");
+    for (const auto& [name, row] : fill_table()) std::printf("%s\n", row.c_str());
+  }
+  static std::map<std::string, std::string>& fill_table() {
+    static std::map<std::string, std::string> rows;
+    return rows;
+  }
+  static void check_lit(const std::string& name, const std::string& png, bool textured = false) {
+    for (const char* texture : {"box.jpg", "cone.jpg", "earth.jpg", "relva.jpg", "teapot.jpg"})
+      fs::copy_file(fs::path(cg::test::official_dir()) / "phase_4" / texture, fs::path(*folder_) / texture,
+                    fs::copy_options::overwrite_existing);
+    const auto scene = load("phase_4", name);
+    cg::platform::HeadlessRenderer renderer(scene, 512, 512);
+    cg::render::RenderOptions options;
+    options.axes = true;
+    const cg::Image ours = renderer.render(0.0, options);
+    const cg::Image theirs = staff_picture("phase_4", png);
+    const auto s = cg::test::fill_score(ours, theirs);
+    char row[128];
+    std::snprintf(row, sizeof row, "%-10s %12.3f %16.1f", name.c_str(), s.coverage_iou, s.mean_colour_difference);
+    fill_table()[name] = row;
+    const double max_colour = textured ? kMaxMeanColourDifferenceTextured : kMaxMeanColourDifference;
+    if (s.coverage_iou < kMinFillIoU || s.mean_colour_difference > max_colour) {
+      const fs::path out = fs::path(cg::test::binary_dir()) / "test-output" / "conformance";
+      fs::create_directories(out);
+      cg::write_png((out / (name + "-ours.png")).string(), ours);
+      cg::write_png((out / (name + "-staff.png")).string(), theirs);
+    }
+    EXPECT_GE(s.coverage_iou, kMinFillIoU) << name;
+    EXPECT_LE(s.mean_colour_difference, max_colour) << name;
   }
   void SetUp() override {
     if (!cg::test::official_available())
@@ -124,6 +164,13 @@ TEST_F(Official, test_2_2) { check_static("phase_2", "test_2_2"); }
 TEST_F(Official, test_2_3) { check_static("phase_2", "test_2_3"); }
 TEST_F(Official, test_2_4) { check_static("phase_2", "test_2_4"); }
 TEST_F(Official, test_3_2) { check_static("phase_3", "test_3_2"); }
+
+TEST_F(Official, test_4_1_directional_light) { check_lit("test_4_1", "4_1.png"); }
+TEST_F(Official, test_4_2_emissive) { check_lit("test_4_2", "4_2.png"); }
+TEST_F(Official, test_4_3_materials_two_point_lights) { check_lit("test_4_3", "4_3.png"); }
+TEST_F(Official, test_4_4_point_light_above_the_plane) { check_lit("test_4_4", "4_4.png"); }
+TEST_F(Official, test_4_5_spot_light) { check_lit("test_4_5", "4_5.png"); }
+TEST_F(Official, test_4_6_textures) { check_lit("test_4_6", "4_6.png", true); }
 
 // test_3_1 is animated and the moment of its screenshot is unknown: search the scene's whole
 // cycle (the 10 s path and the 3 s turn repeat together every 30 s) for the best-matching time.
