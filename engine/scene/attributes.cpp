@@ -1,14 +1,21 @@
 #include "scene/attributes.hpp"
 
+#include <cmath>
+#include <cstdlib>
+
 #include "cg/text.hpp"
 
 namespace cg::scene {
 
 namespace {
 
+// For the message only: a value that reads as a number but not a finite one (nan, inf, 1e999).
 bool looks_non_finite(std::string_view v) {
-  const std::string s = to_lower(trim(v));
-  return s.find("nan") != std::string::npos || s.find("inf") != std::string::npos;
+  const std::string s(trim(v));
+  if (s.empty()) return false;
+  char* end = nullptr;
+  const double d = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && !std::isfinite(d);
 }
 
 }  // namespace
