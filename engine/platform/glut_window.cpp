@@ -175,10 +175,7 @@ int run_window(scene::Scene& scene, const EngineOptions& options, int argc, char
   }
   const int width = options.width > 0 ? options.width : scene.window.width;
   const int height = options.height > 0 ? options.height : scene.window.height;
-  // The window draws axes and paths by default, as the course's engines do.
-  render::RenderOptions render_options = options.render;
-  render_options.axes = true;
-  render_options.curves = true;
+  const render::RenderOptions render_options = view::initial_window_options(options.render);
 
   glutInit(&argc, argv);
   glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);

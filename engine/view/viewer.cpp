@@ -56,6 +56,13 @@ std::string key_bindings_text() {
   return out;
 }
 
+render::RenderOptions initial_window_options(const render::RenderOptions& from_command_line) {
+  render::RenderOptions o = from_command_line;
+  o.axes = true;
+  o.curves = true;
+  return o;
+}
+
 Viewer::Viewer(const scene::Camera& scene_camera, const render::RenderOptions& options,
                double start_time, int width, int height)
     : scene_camera_(scene_camera), options_(options), clock_(start_time), width_(width),

@@ -26,6 +26,10 @@ const std::vector<KeyBinding>& key_bindings();
 // Every binding, one a line, for the terminal (printed at start and on 'h').
 std::string key_bindings_text();
 
+// The window's drawing switches at start: those asked for on the command line, with the axes and
+// the Catmull-Rom paths on, as the course's engines show them.
+render::RenderOptions initial_window_options(const render::RenderOptions& from_command_line);
+
 class Viewer {
  public:
   Viewer(const scene::Camera& scene_camera, const render::RenderOptions& options,
