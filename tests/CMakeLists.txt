@@ -46,3 +46,10 @@ target_link_libraries(conformance_tests PRIVATE cg_headless_osmesa cg_test_fixtu
 target_compile_definitions(conformance_tests PRIVATE CG_GENERATOR_EXE="$<TARGET_FILE:generator>")
 add_dependencies(conformance_tests generator)
 gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conformance)
+
+# The real window under Xvfb (xvfb-run), driven by an input script and by xdotool.
+add_executable(window_tests window/window_test.cpp)
+target_link_libraries(window_tests PRIVATE cg_headless_osmesa cg_test_fixtures GTest::gtest_main)
+target_compile_definitions(window_tests PRIVATE CG_ENGINE_EXE="$<TARGET_FILE:engine>")
+add_dependencies(window_tests engine)
+gtest_discover_tests(window_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS window RUN_SERIAL TRUE)

@@ -79,6 +79,18 @@ TEST_F(Golden, wireframe_box_with_axes) {
   expect_golden("wire_box_axes", "wire_box_axes", 0, o);
 }
 
+TEST_F(Golden, lit_with_specular_and_a_non_uniform_scale) {
+  expect_golden("lit_specular", "lit_specular", 0, filled());
+}
+TEST_F(Golden, spot_light) { expect_golden("spot_lit", "spot_lit", 0, filled()); }
+TEST_F(Golden, eight_point_lights) { expect_golden("eight_lights", "eight_lights", 0, filled()); }
+TEST_F(Golden, textured_plane_sphere_and_box) { expect_golden("textured", "textured", 0, filled()); }
+TEST_F(Golden, lighting_switched_off_draws_flat_colours) {
+  RenderOptions o;
+  o.lighting = false;
+  expect_golden("lit_specular", "lit_specular_unlit", 0, o);
+}
+
 // The comparison must bite: visible changes fail it.
 TEST_F(Golden, comparison_fails_when_the_model_moves_a_few_pixels) {
   auto scene = load("primitive_sphere");

@@ -6,8 +6,12 @@
 namespace cg::test {
 
 // Writes plane.3d, box.3d, sphere.3d (indexed: sphere.3d.indexed), cone.3d, cylinder.3d,
-// torus.3d, ring.3d and teapot.3d.indexed (examples/teapot.patch at tessellation 10).
+// torus.3d, ring.3d, plane_fine.3d, teapot.3d.indexed (examples/teapot.patch at tessellation
+// 10) and the texture checker.png.
 void write_test_models(const std::string& folder);
+
+// A 128x128 checkerboard (white and blue, the top-left square red so orientation shows).
+void write_checker_texture(const std::string& path);
 
 // Copies tests/data/golden_scenes/<name>.xml into `folder` and returns the copy's path.
 std::string copy_golden_scene(const std::string& name, const std::string& folder);

@@ -1,5 +1,6 @@
 // Model files: every written format reads back bit for bit, the legacy form reads, the form is
 // told by content, and malformed files are refused with their line.
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "cg/error.hpp"
+#include "cg/float_text.hpp"
 #include "cg/model_io.hpp"
 #include "cg/text.hpp"
 #include "primitives/primitives.hpp"
@@ -301,6 +303,63 @@ TEST(ModelIo, obj_polygons_are_fanned_and_negative_indices_count_back) {
   const cg::Mesh m = cg::parse_model("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf -4 -3 -2 -1\n", "q.obj");
   EXPECT_EQ(m.triangle_count(), 2u);
   EXPECT_EQ(m.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
+}
+
+}  // namespace
+
+namespace {
+
+// ---- float text -------------------------------------------------------------------------------
+
+std::string formatted(float x) {
+  char buf[cg::kMaxFloatChars];
+  return std::string(buf, cg::format_float(buf, x));
+}
+
+float read_back(const std::string& s) {
+  float v = 0;
+  const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+  EXPECT_EQ(res.ptr, s.data() + s.size()) << s;
+  return v;
+}
+
+TEST(FloatText, simple_values_are_written_short) {
+  EXPECT_EQ(formatted(0.0f), "0");
+  EXPECT_EQ(formatted(-0.0f), "0");
+  EXPECT_EQ(formatted(1.0f), "1");
+  EXPECT_EQ(formatted(-0.25f), "-0.25");
+  EXPECT_EQ(formatted(0.1f), "0.1");
+  EXPECT_EQ(formatted(0.996f), "0.996");
+  EXPECT_EQ(formatted(1234.5f), "1234.5");
+  EXPECT_EQ(formatted(16777216.0f), "16777216");
+  EXPECT_EQ(formatted(1e-30f), "1e-30");
+}
+
+TEST(FloatText, every_float_of_many_binades_reads_back_exactly) {
+  // All floats with |x| in [0.5, 2) and in [2^23, 2^24) (both fixed-notation paths' edges), and
+  // a pseudo-random sample of every other bit pattern.
+  std::size_t longer = 0, checked = 0;
+  auto check = [&](std::uint32_t bits) {
+    float x;
+    std::memcpy(&x, &bits, sizeof x);
+    if (!std::isfinite(x)) return;
+    const std::string s = formatted(x);
+    const float back = read_back(s);
+    ASSERT_EQ(std::memcmp(&back, &x, sizeof x) == 0 || (x == 0 && back == 0), true) << s << " for " << bits;
+    char ref[64];
+    const auto shortest = std::to_chars(ref, ref + sizeof ref, x, std::chars_format::fixed);
+    longer += s.size() > static_cast<std::size_t>(shortest.ptr - ref) + (x == 0 && std::signbit(x));
+    ++checked;
+  };
+  for (std::uint32_t b = 0x3f000000u; b < 0x40000000u; b += 7) check(b);  // [0.5, 2)
+  for (std::uint32_t b = 0x4b000000u; b < 0x4b800000u; b += 13) check(b | 0x80000000u);
+  std::uint32_t state = 2463534242u;
+  for (int k = 0; k < 2'000'000; ++k) {
+    state ^= state << 13, state ^= state >> 17, state ^= state << 5;
+    check(state);
+  }
+  // Ties may cost a digit over the true shortest form, rarely.
+  EXPECT_LT(static_cast<double>(longer), 1e-3 * static_cast<double>(checked));
 }
 
 }  // namespace

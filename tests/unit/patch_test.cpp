@@ -92,7 +92,8 @@ TEST(PatchParse, non_number_names_its_line_and_value) {
 
 TEST(PatchParse, wrong_count_of_indices_names_the_line) {
   std::string text = flat_patch_text();
-  text.replace(text.find(", 15\n"), 5, "\n");  // 15 indices on line 2
+  const std::size_t cut = text.find(", 15\n");  // 15 indices on line 2
+  text = text.substr(0, cut) + text.substr(cut + 4);
   const std::string e = parse_error(text);
   EXPECT_NE(e.find("t.patch:2:"), std::string::npos) << e;
   EXPECT_NE(e.find("needs 16"), std::string::npos) << e;

@@ -1,0 +1,103 @@
+// The real window, under Xvfb: driven by an input script replayed through the viewer's event
+// queue (deterministic), and by real X events from xdotool. The scripted screenshot must equal a
+// reviewed golden and the headless frame of the same viewer state.
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "cg/text.hpp"
+#include "platform/headless_renderer.hpp"
+#include "scene/scene.hpp"
+#include "support/image_compare.hpp"
+#include "support/model_fixtures.hpp"
+#include "support/paths.hpp"
+#include "support/process.hpp"
+#include "view/input_script.hpp"
+#include "view/viewer.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kScript =
+    "# turn the orbit camera, zoom in, show wireframes, let 1.5 s pass\n"
+    "drag 128 128 168 118\n"
+    "wheel 2\n"
+    "key m\n"
+    "advance 1.5\n"
+    "screenshot window.png\n"
+    "quit\n";
+
+bool have(const char* tool) { return access(tool, X_OK) == 0; }
+
+class Window : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!have("/usr/bin/xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh)";
+    folder_ = cg::test::scratch_dir("window-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    cg::test::write_test_models(folder_);
+    scene_path_ = cg::test::copy_golden_scene("animated", folder_);
+  }
+  cg::test::ProcessResult under_xvfb(const std::vector<std::string>& command) {
+    std::vector<std::string> argv = {"/usr/bin/timeout", "60", "/usr/bin/xvfb-run", "-a", "-s",
+                                     "-screen 0 640x480x24"};
+    argv.insert(argv.end(), command.begin(), command.end());
+    return cg::test::run_process(argv, folder_);
+  }
+  std::string folder_, scene_path_;
+};
+
+TEST_F(Window, scripted_session_matches_its_golden_and_the_headless_frame) {
+  {
+    std::FILE* f = std::fopen((folder_ + "/script.txt").c_str(), "w");
+    std::fputs(kScript, f);
+    std::fclose(f);
+  }
+  const auto r = under_xvfb({CG_ENGINE_EXE, scene_path_, "--script", "script.txt"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote window.png"), std::string::npos) << r.out;
+  const cg::Image shot = cg::read_image(folder_ + "/window.png");
+  EXPECT_EQ(cg::test::check_golden("window_scripted", shot), "");
+
+  // The same viewer state, replayed without a window, rendered headlessly.
+  const auto scene = cg::scene::load_scene(scene_path_);
+  cg::view::Viewer viewer(scene.camera, cg::view::initial_window_options({}), 0.0, scene.window.width,
+                          scene.window.height);
+  for (const auto& step : cg::view::parse_input_script(kScript, "script")) {
+    if (step.kind == cg::view::ScriptStep::Kind::kEvent) viewer.handle(step.event);
+    if (step.kind == cg::view::ScriptStep::Kind::kAdvance) viewer.update(step.seconds);
+    if (step.kind == cg::view::ScriptStep::Kind::kScreenshot) break;
+  }
+  EXPECT_DOUBLE_EQ(viewer.clock().time(), 1.5);
+  cg::platform::HeadlessRenderer headless(scene, viewer.width(), viewer.height());
+  const cg::Image frame = headless.render(viewer.clock().time(), viewer.options(), viewer.camera());
+  const auto diff = cg::test::golden_diff(shot, frame);
+  EXPECT_TRUE(cg::test::golden_matches(diff, frame.width, frame.height))
+      << diff.differing_pixels << " pixels differ between the window and the headless frame";
+}
+
+TEST_F(Window, real_x_key_events_toggle_and_quit) {
+  if (!have("/usr/bin/xdotool")) GTEST_SKIP() << "xdotool is not installed (scripts/install-deps.sh)";
+  // Starts the viewer, waits for its window, types "m" (wireframe) then "q" (quit).
+  const std::string shell =
+      std::string("'") + CG_ENGINE_EXE + "' '" + scene_path_ + "' & pid=$!; " +
+      "xdotool search --sync --onlyvisible --name animated.xml >/dev/null && sleep 0.5 && "
+      "xdotool search --name animated.xml key --delay 200 m q; wait $pid";
+  const auto r = under_xvfb({"/bin/sh", "-c", shell});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("wireframe on"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("keys:"), std::string::npos) << "the bindings are printed at start";
+}
+
+TEST_F(Window, survives_a_resize_to_zero) {
+  std::FILE* f = std::fopen((folder_ + "/script.txt").c_str(), "w");
+  std::fputs("resize 0 0\nadvance 0.1\nresize 200 100\nadvance 0.1\nscreenshot small.png\nquit\n", f);
+  std::fclose(f);
+  const auto r = under_xvfb({CG_ENGINE_EXE, scene_path_, "--script", "script.txt"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(folder_ + "/small.png"));
+}
+
+}  // namespace
