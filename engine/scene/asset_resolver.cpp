@@ -60,8 +60,12 @@ AssetResolver::Found AssetResolver::find(const std::string& name, bool model, co
 }
 
 std::size_t AssetResolver::mesh(const std::string& name, const SourcePos& where) {
+  if (const auto it = mesh_names_.find(name); it != mesh_names_.end()) return it->second;
   const Found found = find(name, true, where);
-  if (const auto it = meshes_.find(found.canonical); it != meshes_.end()) return it->second;
+  if (const auto it = meshes_.find(found.canonical); it != meshes_.end()) {
+    mesh_names_.emplace(name, it->second);
+    return it->second;
+  }
   MeshAsset asset;
   asset.path = found.path;
   if (options_.read_assets) {
@@ -74,12 +78,17 @@ std::size_t AssetResolver::mesh(const std::string& name, const SourcePos& where)
   }
   scene_.meshes.push_back(std::move(asset));
   meshes_.emplace(found.canonical, scene_.meshes.size() - 1);
+  mesh_names_.emplace(name, scene_.meshes.size() - 1);
   return scene_.meshes.size() - 1;
 }
 
 int AssetResolver::texture(const std::string& name, const SourcePos& where) {
+  if (const auto it = texture_names_.find(name); it != texture_names_.end()) return it->second;
   const Found found = find(name, false, where);
-  if (const auto it = textures_.find(found.canonical); it != textures_.end()) return it->second;
+  if (const auto it = textures_.find(found.canonical); it != textures_.end()) {
+    texture_names_.emplace(name, it->second);
+    return it->second;
+  }
   TextureAsset asset;
   asset.path = found.path;
   if (options_.read_assets) {
@@ -92,6 +101,7 @@ int AssetResolver::texture(const std::string& name, const SourcePos& where) {
   scene_.textures.push_back(std::move(asset));
   const int index = static_cast<int>(scene_.textures.size() - 1);
   textures_.emplace(found.canonical, index);
+  texture_names_.emplace(name, index);
   return index;
 }
 

@@ -38,8 +38,12 @@ class AssetResolver {
   std::string scene_dir_;
   LoadOptions options_;
   Scene& scene_;
-  std::unordered_map<std::string, std::size_t> meshes_;
+  std::unordered_map<std::string, std::size_t> meshes_;  // by canonical path
   std::unordered_map<std::string, int> textures_;
+  // By name as written: a name resolves the same way throughout one load, so it is looked up
+  // on disk once (a scene of 10 000 models naming one file stats it once).
+  std::unordered_map<std::string, std::size_t> mesh_names_;
+  std::unordered_map<std::string, int> texture_names_;
 };
 
 }  // namespace cg::scene

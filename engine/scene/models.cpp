@@ -67,16 +67,15 @@ bool read_attr_colour(Attributes& a, const LoadContext& ctx, std::initializer_li
   glm::vec3 c(0.0f);
   const char* channels[3] = {"R", "G", "B"};
   for (int i = 0; i < 3; ++i) {
-    std::vector<std::string> names;
-    for (std::string_view p : prefixes) names.push_back(std::string(p) + channels[i]);
     std::optional<float> v;
-    for (const std::string& n : names) {
-      const std::optional<float> got = a.optional_number({n});
+    for (std::string_view p : prefixes) {
+      const std::optional<float> got = a.optional_number({std::string(p) + channels[i]});
       if (got && !v) v = got;
     }
     if (!v) continue;
     if (*v < 0.0f || *v > 1.0f)
-      ctx.fail(a.line(), "material " + names.front() + " = " + number_text(*v) + " is outside 0..1");
+      ctx.fail(a.line(), "material " + std::string(*prefixes.begin()) + channels[i] + " = " + number_text(*v) +
+                             " is outside 0..1");
     c[i] = *v;
     any = true;
   }

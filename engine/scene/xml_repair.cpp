@@ -1,5 +1,7 @@
 #include "scene/xml_repair.hpp"
 
+#include <algorithm>
+
 namespace cg::scene {
 
 namespace {
@@ -55,11 +57,9 @@ class Repairer {
   char at(std::size_t k) const { return k < in_.size() ? in_[k] : '\0'; }
 
   void copy(std::size_t n) {
-    for (std::size_t k = 0; k < n; ++k) {
-      const char c = in_[pos_ + k];
-      if (c == '\n') ++line_;
-      out_.text += c;
-    }
+    const std::string_view part = in_.substr(pos_, n);
+    line_ += static_cast<int>(std::count(part.begin(), part.end(), '\n'));
+    out_.text += part;
     pos_ += n;
   }
 
