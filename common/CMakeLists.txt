@@ -3,6 +3,7 @@ add_library(cg_common STATIC
   src/mesh.cpp
   src/text.cpp
   src/output_file.cpp
+  src/float_text.cpp
   src/model_io.cpp
   src/patch.cpp
   src/catmull_rom.cpp

@@ -42,20 +42,26 @@ void put_vertex(OutputFile& out, const Vertex& v, unsigned attributes) {
   out.put('\n');
 }
 
+// Writes the header and the data. A triangle list is written straight from the mesh's corners
+// (indexed or not), so no expanded copy of the mesh is ever held in memory.
 void write_cg3d(OutputFile& out, const Mesh& mesh, bool indexed) {
+  const std::size_t corners = mesh.triangle_count() * 3;
   out.put(kMagic);
   out.put(" version="), out.put_uint(kFormatVersion);
   out.put(indexed ? " layout=indexed" : " layout=triangles");
-  out.put(" vertices="), out.put_uint(mesh.vertices.size());
+  out.put(" vertices="), out.put_uint(indexed ? mesh.vertices.size() : corners);
   out.put(" triangles="), out.put_uint(mesh.triangle_count());
   out.put(" attributes="), out.put(attribute_list(mesh.attributes));
   out.put('\n');
+  if (!indexed) {
+    for (std::size_t k = 0; k < corners; ++k)
+      put_vertex(out, mesh.corner(k / 3, static_cast<int>(k % 3)), mesh.attributes);
+    return;
+  }
   for (const Vertex& v : mesh.vertices) put_vertex(out, v, mesh.attributes);
-  if (indexed) {
-    for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
-      out.put_uint(mesh.indices[i]), out.put(' '), out.put_uint(mesh.indices[i + 1]);
-      out.put(' '), out.put_uint(mesh.indices[i + 2]), out.put('\n');
-    }
+  for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
+    out.put_uint(mesh.indices[i]), out.put(' '), out.put_uint(mesh.indices[i + 1]);
+    out.put(' '), out.put_uint(mesh.indices[i + 2]), out.put('\n');
   }
 }
 
@@ -395,10 +401,12 @@ std::uint64_t write_model_file(const std::string& path, const Mesh& mesh, ModelF
   OutputFile out(path);
   switch (format) {
     case ModelFormat::kTriangles:
-      write_cg3d(out, mesh.indexed() ? expand(mesh) : mesh, false);
+      write_cg3d(out, mesh, false);
       break;
     case ModelFormat::kIndexed:
-      write_cg3d(out, mesh.indexed() ? mesh : weld_identical(mesh), true);
+      // (Not `indexed ? mesh : weld(mesh)`: that conditional would copy the mesh.)
+      if (mesh.indexed()) write_cg3d(out, mesh, true);
+      else write_cg3d(out, weld_identical(mesh), true);
       break;
     case ModelFormat::kObj:
       write_obj(out, mesh);

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "cg/error.hpp"
+#include "cg/float_text.hpp"
 
 namespace cg {
 
@@ -44,10 +45,8 @@ void OutputFile::put(std::string_view text) {
 }
 
 void OutputFile::put_float(float value) {
-  ensure(32);
-  if (value == 0.0f) value = 0.0f;  // drop the sign of -0
-  auto res = std::to_chars(buffer_.data() + used_, buffer_.data() + buffer_.size(), value);
-  used_ = static_cast<std::size_t>(res.ptr - buffer_.data());
+  ensure(kMaxFloatChars);
+  used_ = static_cast<std::size_t>(format_float(buffer_.data() + used_, value) - buffer_.data());
 }
 
 void OutputFile::put_uint(std::uint64_t value) {

@@ -10,6 +10,13 @@
 
 namespace cg::primitives {
 
+// Reserves room for a whole primitive up front (its counts are known by formula), so building
+// never reallocates: peak memory stays the size of the mesh.
+inline void reserve(Mesh& mesh, std::size_t vertices, std::size_t triangles) {
+  mesh.vertices.reserve(vertices);
+  mesh.indices.reserve(3 * triangles);
+}
+
 enum class Collapse { kNone, kBottomRow, kTopRow, kBoth };
 
 // In a collapsed row each vertex serves one cell only: vertex i of the bottom row is corner of

@@ -20,6 +20,8 @@ void add_face(Mesh& mesh, glm::vec3 origin, glm::vec3 right, glm::vec3 up, int d
 
 Mesh plane(float length, int divisions) {
   Mesh mesh;
+  const std::size_t n = static_cast<std::size_t>(divisions);
+  reserve(mesh, (n + 1) * (n + 1), 2 * n * n);
   const float h = length / 2;
   add_face(mesh, {-h, 0, h}, {length, 0, 0}, {0, 0, -length}, divisions);
   return mesh;
@@ -27,6 +29,8 @@ Mesh plane(float length, int divisions) {
 
 Mesh box(float length, int divisions) {
   Mesh mesh;
+  const std::size_t n = static_cast<std::size_t>(divisions);
+  reserve(mesh, 6 * (n + 1) * (n + 1), 12 * n * n);
   const float h = length / 2, l = length;
   add_face(mesh, {-h, -h, h}, {l, 0, 0}, {0, l, 0}, divisions);     // +Z
   add_face(mesh, {h, -h, -h}, {-l, 0, 0}, {0, l, 0}, divisions);    // -Z

@@ -66,6 +66,8 @@ void add_side(Mesh& mesh, float radius0, float y0, float radius1, float y1, int 
 
 Mesh sphere(float radius, int slices, int stacks) {
   Mesh mesh;
+  const std::size_t s = static_cast<std::size_t>(slices), t = static_cast<std::size_t>(stacks);
+  reserve(mesh, (s + 1) * (t + 1), 2 * s * (t - 1));
   add_grid(mesh, slices, stacks, Collapse::kBoth, [&](int i, int j) {
     const bool pole = j == 0 || j == stacks;
     const double lat = -kTau / 4 + kTau / 2 * j / stacks;
@@ -85,6 +87,8 @@ Mesh sphere(float radius, int slices, int stacks) {
 
 Mesh cone(float radius, float height, int slices, int stacks) {
   Mesh mesh;
+  const std::size_t s = static_cast<std::size_t>(slices), t = static_cast<std::size_t>(stacks);
+  reserve(mesh, (s + 2) + (s + 1) * (t + 1), 2 * s * t);
   add_disc(mesh, radius, 0.0f, false, slices);
   add_side(mesh, radius, 0.0f, 0.0f, height, slices, stacks);
   return mesh;
@@ -92,6 +96,8 @@ Mesh cone(float radius, float height, int slices, int stacks) {
 
 Mesh cylinder(float radius, float height, int slices, int stacks) {
   Mesh mesh;
+  const std::size_t s = static_cast<std::size_t>(slices), t = static_cast<std::size_t>(stacks);
+  reserve(mesh, 2 * (s + 2) + (s + 1) * (t + 1), 2 * s + 2 * s * t);
   const float h = height / 2;
   add_disc(mesh, radius, -h, false, slices);
   add_side(mesh, radius, -h, radius, h, slices, stacks);
@@ -101,6 +107,8 @@ Mesh cylinder(float radius, float height, int slices, int stacks) {
 
 Mesh torus(float radius, float tube_radius, int slices, int stacks) {
   Mesh mesh;
+  const std::size_t s = static_cast<std::size_t>(slices), t = static_cast<std::size_t>(stacks);
+  reserve(mesh, (s + 1) * (t + 1), 2 * s * t);
   add_grid(mesh, slices, stacks, Collapse::kNone, [&](int i, int j) {
     const glm::vec3 d = around(i, slices);
     const double phi = kTau * (j % stacks) / stacks;

@@ -23,7 +23,7 @@ class OutputFile {
     if (used_ == buffer_.size()) flush();
     buffer_[used_++] = c;
   }
-  // Shortest text that reads back to the same float; "-0" is written as "0".
+  // Text that reads back to the same float (see float_text.hpp); "-0" is written as "0".
   void put_float(float value);
   void put_uint(std::uint64_t value);
 
