@@ -24,4 +24,15 @@ example_model(asteroid.3d sphere 1 6 4)
 example_model(saturn_ring.3d ring 1.3 2.3 96)
 example_model(teapot.3d.indexed patch ${CMAKE_CURRENT_SOURCE_DIR}/teapot.patch 8)
 
-add_custom_target(example_models ALL DEPENDS ${example_models})
+# The demo's textures, made procedurally (examples/tools/make_textures.cpp).
+add_executable(make_textures tools/make_textures.cpp)
+target_link_libraries(make_textures PRIVATE cg_common)
+set(textures sun earth mars mercury moon venus jupiter saturn uranus neptune saturn_ring)
+list(TRANSFORM textures PREPEND ${models_dir}/)
+list(TRANSFORM textures APPEND .png)
+add_custom_command(OUTPUT ${textures}
+  COMMAND make_textures ${models_dir}
+  DEPENDS make_textures
+  COMMENT "make_textures: the demo's procedural textures")
+
+add_custom_target(example_models ALL DEPENDS ${example_models} ${textures})

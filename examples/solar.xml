@@ -2,7 +2,7 @@
 <world>
     <window width="1024" height="768" />
     <camera>
-        <position x="0" y="42" z="64" />
+        <position x="0" y="36" z="58" />
         <lookAt x="0" y="0" z="0" />
         <up x="0" y="1" z="0" />
         <projection fov="60" near="0.5" far="1000" />
@@ -19,10 +19,11 @@
             </transform>
             <models>
                 <model file="sun.3d">
+                    <texture file="sun.png" />
                     <color>
-                        <diffuse R="255" G="200" B="60" />
+                        <diffuse R="0" G="0" B="0" />
                         <ambient R="0" G="0" B="0" />
-                        <emissive R="255" G="190" B="40" />
+                        <emissive R="255" G="240" B="220" />
                     </color>
                 </model>
             </models>
@@ -54,13 +55,14 @@
                 <transform>
                     <rotate angle="0" x="0" y="0" z="1" />
                     <rotate time="117.2" x="0" y="1" z="0" />
-                    <scale x="0.2785" y="0.2785" z="0.2785" />
+                    <scale x="0.4023" y="0.4023" z="0.4023" />
                 </transform>
                 <models>
                     <model file="planet.3d">
+                        <texture file="mercury.png" />
                         <color>
-                            <diffuse R="170" G="160" B="150" />
-                            <ambient R="42" G="40" B="37" />
+                            <diffuse R="235" G="235" B="235" />
+                            <ambient R="35" G="35" B="35" />
                         </color>
                     </model>
                 </models>
@@ -93,13 +95,14 @@
                 <transform>
                     <rotate angle="177" x="0" y="0" z="1" />
                     <rotate time="486" x="0" y="-1" z="0" />
-                    <scale x="0.4384" y="0.4384" z="0.4384" />
+                    <scale x="0.6332" y="0.6332" z="0.6332" />
                 </transform>
                 <models>
                     <model file="planet.3d">
+                        <texture file="venus.png" />
                         <color>
-                            <diffuse R="230" G="200" B="140" />
-                            <ambient R="57" G="50" B="35" />
+                            <diffuse R="235" G="235" B="235" />
+                            <ambient R="35" G="35" B="35" />
                         </color>
                     </model>
                 </models>
@@ -132,13 +135,14 @@
                 <transform>
                     <rotate angle="23.4" x="0" y="0" z="1" />
                     <rotate time="2" x="0" y="1" z="0" />
-                    <scale x="0.45" y="0.45" z="0.45" />
+                    <scale x="0.65" y="0.65" z="0.65" />
                 </transform>
                 <models>
                     <model file="planet.3d">
+                        <texture file="earth.png" />
                         <color>
-                            <diffuse R="70" G="120" B="220" />
-                            <ambient R="17" G="30" B="55" />
+                            <diffuse R="235" G="235" B="235" />
+                            <ambient R="35" G="35" B="35" />
                         </color>
                     </model>
                 </models>
@@ -147,14 +151,15 @@
                 <transform>
                     <rotate angle="309.6002" x="0" y="1" z="0" />
                     <rotate time="1.4949" x="0" y="1" z="0" />
-                    <translate x="1.25" y="0" z="0" />
+                    <translate x="1.45" y="0" z="0" />
                     <scale x="0.12" y="0.12" z="0.12" />
                 </transform>
                 <models>
                     <model file="moon.3d">
+                        <texture file="moon.png" />
                         <color>
-                            <diffuse R="190" G="190" B="185" />
-                            <ambient R="47" G="47" B="46" />
+                            <diffuse R="220" G="220" B="215" />
+                            <ambient R="33" G="33" B="32" />
                         </color>
                     </model>
                 </models>
@@ -187,13 +192,14 @@
                 <transform>
                     <rotate angle="25.2" x="0" y="0" z="1" />
                     <rotate time="2.06" x="0" y="1" z="0" />
-                    <scale x="0.3282" y="0.3282" z="0.3282" />
+                    <scale x="0.4741" y="0.4741" z="0.4741" />
                 </transform>
                 <models>
                     <model file="planet.3d">
+                        <texture file="mars.png" />
                         <color>
-                            <diffuse R="210" G="100" B="60" />
-                            <ambient R="52" G="25" B="15" />
+                            <diffuse R="235" G="235" B="235" />
+                            <ambient R="35" G="35" B="35" />
                         </color>
                     </model>
                 </models>
@@ -202,14 +208,15 @@
                 <transform>
                     <rotate angle="80.3824" x="0" y="1" z="0" />
                     <rotate time="0.0175" x="0" y="1" z="0" />
-                    <translate x="0.7782" y="0" z="0" />
+                    <translate x="0.9241" y="0" z="0" />
                     <scale x="0.05" y="0.05" z="0.05" />
                 </transform>
                 <models>
                     <model file="moon.3d">
+                        <texture file="moon.png" />
                         <color>
-                            <diffuse R="190" G="190" B="185" />
-                            <ambient R="47" G="47" B="46" />
+                            <diffuse R="220" G="220" B="215" />
+                            <ambient R="33" G="33" B="32" />
                         </color>
                     </model>
                 </models>
@@ -218,14 +225,15 @@
                 <transform>
                     <rotate angle="216.371" x="0" y="1" z="0" />
                     <rotate time="0.069" x="0" y="1" z="0" />
-                    <translate x="0.9282" y="0" z="0" />
+                    <translate x="1.0741" y="0" z="0" />
                     <scale x="0.04" y="0.04" z="0.04" />
                 </transform>
                 <models>
                     <model file="moon.3d">
+                        <texture file="moon.png" />
                         <color>
-                            <diffuse R="190" G="190" B="185" />
-                            <ambient R="47" G="47" B="46" />
+                            <diffuse R="220" G="220" B="215" />
+                            <ambient R="33" G="33" B="32" />
                         </color>
                     </model>
                 </models>
@@ -258,13 +266,14 @@
                 <transform>
                     <rotate angle="3.1" x="0" y="0" z="1" />
                     <rotate time="0.82" x="0" y="1" z="0" />
-                    <scale x="1.5067" y="1.5067" z="1.5067" />
+                    <scale x="2.1763" y="2.1763" z="2.1763" />
                 </transform>
                 <models>
                     <model file="planet.3d">
+                        <texture file="jupiter.png" />
                         <color>
-                            <diffuse R="215" G="180" B="140" />
-                            <ambient R="53" G="45" B="35" />
+                            <diffuse R="235" G="235" B="235" />
+                            <ambient R="35" G="35" B="35" />
                         </color>
                     </model>
                 </models>
@@ -273,14 +282,15 @@
                 <transform>
                     <rotate angle="282.0144" x="0" y="1" z="0" />
                     <rotate time="0.0969" x="0" y="1" z="0" />
-                    <translate x="3.2067" y="0" z="0" />
+                    <translate x="3.8763" y="0" z="0" />
                     <scale x="0.12" y="0.12" z="0.12" />
                 </transform>
                 <models>
                     <model file="moon.3d">
+                        <texture file="moon.png" />
                         <color>
-                            <diffuse R="190" G="190" B="185" />
-                            <ambient R="47" G="47" B="46" />
+                            <diffuse R="220" G="220" B="215" />
+                            <ambient R="33" G="33" B="32" />
                         </color>
                     </model>
                 </models>
@@ -289,14 +299,15 @@
                 <transform>
                     <rotate angle="197.2121" x="0" y="1" z="0" />
                     <rotate time="0.1944" x="0" y="1" z="0" />
-                    <translate x="3.5067" y="0" z="0" />
+                    <translate x="4.1763" y="0" z="0" />
                     <scale x="0.1" y="0.1" z="0.1" />
                 </transform>
                 <models>
                     <model file="moon.3d">
+                        <texture file="moon.png" />
                         <color>
-                            <diffuse R="190" G="190" B="185" />
-                            <ambient R="47" G="47" B="46" />
+                            <diffuse R="220" G="220" B="215" />
+                            <ambient R="33" G="33" B="32" />
                         </color>
                     </model>
                 </models>
@@ -305,14 +316,15 @@
                 <transform>
                     <rotate angle="262.994" x="0" y="1" z="0" />
                     <rotate time="0.3915" x="0" y="1" z="0" />
-                    <translate x="3.9067" y="0" z="0" />
+                    <translate x="4.5763" y="0" z="0" />
                     <scale x="0.16" y="0.16" z="0.16" />
                 </transform>
                 <models>
                     <model file="moon.3d">
+                        <texture file="moon.png" />
                         <color>
-                            <diffuse R="190" G="190" B="185" />
-                            <ambient R="47" G="47" B="46" />
+                            <diffuse R="220" G="220" B="215" />
+                            <ambient R="33" G="33" B="32" />
                         </color>
                     </model>
                 </models>
@@ -321,14 +333,15 @@
                 <transform>
                     <rotate angle="276.5215" x="0" y="1" z="0" />
                     <rotate time="0.9144" x="0" y="1" z="0" />
-                    <translate x="4.4067" y="0" z="0" />
+                    <translate x="5.0763" y="0" z="0" />
                     <scale x="0.15" y="0.15" z="0.15" />
                 </transform>
                 <models>
                     <model file="moon.3d">
+                        <texture file="moon.png" />
                         <color>
-                            <diffuse R="190" G="190" B="185" />
-                            <ambient R="47" G="47" B="46" />
+                            <diffuse R="220" G="220" B="215" />
+                            <ambient R="33" G="33" B="32" />
                         </color>
                     </model>
                 </models>
@@ -361,13 +374,14 @@
                 <transform>
                     <rotate angle="26.7" x="0" y="0" z="1" />
                     <rotate time="0.88" x="0" y="1" z="0" />
-                    <scale x="1.3833" y="1.3833" z="1.3833" />
+                    <scale x="1.9982" y="1.9982" z="1.9982" />
                 </transform>
                 <models>
                     <model file="planet.3d">
+                        <texture file="saturn.png" />
                         <color>
-                            <diffuse R="230" G="210" B="150" />
-                            <ambient R="57" G="52" B="37" />
+                            <diffuse R="235" G="235" B="235" />
+                            <ambient R="35" G="35" B="35" />
                         </color>
                     </model>
                 </models>
@@ -375,13 +389,14 @@
             <group>
                 <transform>
                     <rotate angle="26.7" x="0" y="0" z="1" />
-                    <scale x="1.3833" y="1.3833" z="1.3833" />
+                    <scale x="1.9982" y="1.9982" z="1.9982" />
                 </transform>
                 <models>
                     <model file="saturn_ring.3d">
+                        <texture file="saturn_ring.png" />
                         <color>
-                            <diffuse R="200" G="180" B="140" />
-                            <ambient R="80" G="72" B="56" />
+                            <diffuse R="240" G="240" B="240" />
+                            <ambient R="96" G="96" B="96" />
                         </color>
                     </model>
                 </models>
@@ -390,14 +405,15 @@
                 <transform>
                     <rotate angle="211.1475" x="0" y="1" z="0" />
                     <rotate time="0.8706" x="0" y="1" z="0" />
-                    <translate x="4.3833" y="0" z="0" />
+                    <translate x="4.9982" y="0" z="0" />
                     <scale x="0.16" y="0.16" z="0.16" />
                 </transform>
                 <models>
                     <model file="moon.3d">
+                        <texture file="moon.png" />
                         <color>
-                            <diffuse R="190" G="190" B="185" />
-                            <ambient R="47" G="47" B="46" />
+                            <diffuse R="220" G="220" B="215" />
+                            <ambient R="33" G="33" B="32" />
                         </color>
                     </model>
                 </models>
@@ -406,14 +422,15 @@
                 <transform>
                     <rotate angle="86.3763" x="0" y="1" z="0" />
                     <rotate time="0.2464" x="0" y="1" z="0" />
-                    <translate x="4.0833" y="0" z="0" />
+                    <translate x="4.6982" y="0" z="0" />
                     <scale x="0.07" y="0.07" z="0.07" />
                 </transform>
                 <models>
                     <model file="moon.3d">
+                        <texture file="moon.png" />
                         <color>
-                            <diffuse R="190" G="190" B="185" />
-                            <ambient R="47" G="47" B="46" />
+                            <diffuse R="220" G="220" B="215" />
+                            <ambient R="33" G="33" B="32" />
                         </color>
                     </model>
                 </models>
@@ -446,13 +463,14 @@
                 <transform>
                     <rotate angle="97.8" x="0" y="0" z="1" />
                     <rotate time="1.44" x="0" y="-1" z="0" />
-                    <scale x="0.9011" y="0.9011" z="0.9011" />
+                    <scale x="1.3016" y="1.3016" z="1.3016" />
                 </transform>
                 <models>
                     <model file="planet.3d">
+                        <texture file="uranus.png" />
                         <color>
-                            <diffuse R="150" G="210" B="230" />
-                            <ambient R="37" G="52" B="57" />
+                            <diffuse R="235" G="235" B="235" />
+                            <ambient R="35" G="35" B="35" />
                         </color>
                     </model>
                 </models>
@@ -461,14 +479,15 @@
                 <transform>
                     <rotate angle="39.8652" x="0" y="1" z="0" />
                     <rotate time="0.4764" x="0" y="1" z="0" />
-                    <translate x="2.0011" y="0" z="0" />
+                    <translate x="2.4016" y="0" z="0" />
                     <scale x="0.07" y="0.07" z="0.07" />
                 </transform>
                 <models>
                     <model file="moon.3d">
+                        <texture file="moon.png" />
                         <color>
-                            <diffuse R="190" G="190" B="185" />
-                            <ambient R="47" G="47" B="46" />
+                            <diffuse R="220" G="220" B="215" />
+                            <ambient R="33" G="33" B="32" />
                         </color>
                     </model>
                 </models>
@@ -501,13 +520,14 @@
                 <transform>
                     <rotate angle="28.3" x="0" y="0" z="1" />
                     <rotate time="1.34" x="0" y="1" z="0" />
-                    <scale x="0.8864" y="0.8864" z="0.8864" />
+                    <scale x="1.2804" y="1.2804" z="1.2804" />
                 </transform>
                 <models>
                     <model file="planet.3d">
+                        <texture file="neptune.png" />
                         <color>
-                            <diffuse R="80" G="110" B="220" />
-                            <ambient R="20" G="27" B="55" />
+                            <diffuse R="235" G="235" B="235" />
+                            <ambient R="35" G="35" B="35" />
                         </color>
                     </model>
                 </models>
@@ -516,14 +536,15 @@
                 <transform>
                     <rotate angle="161.8757" x="0" y="1" z="0" />
                     <rotate time="0.3231" x="0" y="-1" z="0" />
-                    <translate x="1.9864" y="0" z="0" />
+                    <translate x="2.3804" y="0" z="0" />
                     <scale x="0.09" y="0.09" z="0.09" />
                 </transform>
                 <models>
                     <model file="moon.3d">
+                        <texture file="moon.png" />
                         <color>
-                            <diffuse R="190" G="190" B="185" />
-                            <ambient R="47" G="47" B="46" />
+                            <diffuse R="220" G="220" B="215" />
+                            <ambient R="33" G="33" B="32" />
                         </color>
                     </model>
                 </models>

@@ -3,9 +3,10 @@
 
 Scale (not to scale, but in proportion where it matters; see examples/README.md):
   orbit radius  = 6 + 8 * sqrt(a / AU)           scene units
-  planet radius = 0.45 * sqrt(R / R_earth)       (the Sun: 3)
+  planet radius = 0.65 * sqrt(R / R_earth)       (the Sun: 3)
   periods       = real periods, one Earth year = 20 s; one Earth day = 2 s of self-rotation
 Planets move on Catmull-Rom loops of 16 points on their (slightly inclined) orbits.
+Textures are made by examples/tools/make_textures.cpp at build time.
 """
 import math
 import random
@@ -17,7 +18,7 @@ def orbit_radius(au):
     return 6 + 8 * math.sqrt(au)
 
 def body_radius(r_earth):
-    return 0.45 * math.sqrt(r_earth)
+    return 0.65 * math.sqrt(r_earth)
 
 # name, a (AU), radius (Earth radii), period (years), day (Earth days, negative = retrograde),
 # inclination (degrees), colour, tilt (degrees)
@@ -96,7 +97,8 @@ def planet(p, rng):
     out.append('                </transform>')
     out.append('                <models>')
     out.append('                    <model file="planet.3d">')
-    out.append(colour(rgb, ind="                        "))
+    out.append(f'                        <texture file="{name.lower()}.png" />')
+    out.append(colour((235, 235, 235), ambient=0.15, ind="                        "))
     out.append('                    </model>')
     out.append('                </models>')
     out.append('            </group>')
@@ -108,7 +110,8 @@ def planet(p, rng):
         out.append('                </transform>')
         out.append('                <models>')
         out.append('                    <model file="saturn_ring.3d">')
-        out.append(colour((200, 180, 140), ambient=0.4, ind="                        "))
+        out.append('                        <texture file="saturn_ring.png" />')
+        out.append(colour((240, 240, 240), ambient=0.4, ind="                        "))
         out.append('                    </model>')
         out.append('                </models>')
         out.append('            </group>')
@@ -125,7 +128,8 @@ def planet(p, rng):
         out.append('                </transform>')
         out.append('                <models>')
         out.append('                    <model file="moon.3d">')
-        out.append(colour((190, 190, 185), ind="                        "))
+        out.append('                        <texture file="moon.png" />')
+        out.append(colour((220, 220, 215), ambient=0.15, ind="                        "))
         out.append('                    </model>')
         out.append('                </models>')
         out.append('            </group>')
@@ -189,7 +193,7 @@ def main():
              '<world>',
              '    <window width="1024" height="768" />',
              '    <camera>',
-             '        <position x="0" y="42" z="64" />',
+             '        <position x="0" y="36" z="58" />',
              '        <lookAt x="0" y="0" z="0" />',
              '        <up x="0" y="1" z="0" />',
              '        <projection fov="60" near="0.5" far="1000" />',
@@ -206,7 +210,8 @@ def main():
              '            </transform>',
              '            <models>',
              '                <model file="sun.3d">',
-             colour((255, 200, 60), ambient=0.0, emissive=(255, 190, 40), ind="                    "),
+             '                    <texture file="sun.png" />',
+             colour((0, 0, 0), ambient=0.0, emissive=(255, 240, 220), ind="                    "),
              '                </model>',
              '            </models>',
              '        </group>']
