@@ -11,4 +11,6 @@ foreach(src ${bench_sources})
   if(TARGET cg_headless_osmesa)
     target_link_libraries(bench_${name} PRIVATE cg_headless_osmesa)
   endif()
+  target_compile_definitions(bench_${name} PRIVATE CG_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                CG_BENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
 endforeach()

@@ -120,26 +120,38 @@ void Renderer::draw_models(const anim::Frame& frame, const glm::mat4& view,
                            const RenderOptions& options, bool lit) {
   if (lit) glEnable(GL_LIGHTING);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  // State changes are the per-model cost: set material, colour and texture only when they differ
+  // from the previous model's (models sharing a mesh usually share those too).
   const GpuMesh* bound = nullptr;
+  const scene::Material* last_material = nullptr;
+  glm::vec3 last_colour(-1.0f);
+  int last_texture = -2;
   for (const anim::DrawItem& item : frame.items) {
     const scene::Material& m = *item.material;
     const bool textured = options.textures && item.texture >= 0;
     if (lit) {
-      set_material(GL_AMBIENT, m.ambient);
-      set_material(GL_DIFFUSE, m.diffuse);
-      set_material(GL_SPECULAR, m.specular);
-      set_material(GL_EMISSION, m.emissive);
-      glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+      if (!last_material || !(m == *last_material)) {
+        set_material(GL_AMBIENT, m.ambient);
+        set_material(GL_DIFFUSE, m.diffuse);
+        set_material(GL_SPECULAR, m.specular);
+        set_material(GL_EMISSION, m.emissive);
+        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+        last_material = &m;
+      }
     } else {
       // Unlit (phases 1-3): white, as the staff draws, unless the model names a colour.
       const glm::vec3 c = textured || !item.model->has_color ? glm::vec3(1.0f) : m.diffuse;
-      glColor3f(c.r, c.g, c.b);
+      if (c != last_colour) glColor3f(c.r, c.g, c.b), last_colour = c;
     }
-    if (textured) {
-      glEnable(GL_TEXTURE_2D);
-      glBindTexture(GL_TEXTURE_2D, textures_[static_cast<std::size_t>(item.texture)].id());
-    } else {
-      glDisable(GL_TEXTURE_2D);
+    const int texture = textured ? item.texture : -1;
+    if (texture != last_texture) {
+      if (texture >= 0) {
+        glEnable(GL_TEXTURE_2D);
+        glBindTexture(GL_TEXTURE_2D, textures_[static_cast<std::size_t>(texture)].id());
+      } else {
+        glDisable(GL_TEXTURE_2D);
+      }
+      last_texture = texture;
     }
     glLoadMatrixf(glm::value_ptr(view * item.world));
     const GpuMesh& mesh = meshes_[item.mesh];
