@@ -210,10 +210,11 @@ Mesh parse_cg3d(LineReader& r, std::string_view header_line, std::size_t text_si
   const Header h = parse_header(r, header_line);
   // Each vertex line takes at least 6 bytes ("0 0 0\n"), each index line 6: a count beyond what
   // the text can hold is a lie, refused before allocating.
-  const std::uint64_t corner_count = h.triangles * 3;
-  if (h.vertices > text_size / 6 || (h.indexed && h.triangles > text_size / 6))
+  // (Both counts are checked before 3 x triangles is formed, which could wrap past 2^64.)
+  if (h.vertices > text_size / 6 || h.triangles > text_size / 6)
     r.fail("header promises more data than the file holds (" + std::to_string(text_size) +
            " bytes): the file is truncated or the header is wrong");
+  const std::uint64_t corner_count = h.triangles * 3;
   if (!h.indexed && h.vertices != corner_count)
     r.fail("layout=triangles needs vertices = 3 x triangles, header says " +
            std::to_string(h.vertices) + " and " + std::to_string(h.triangles));
@@ -250,13 +251,16 @@ Mesh parse_cg3d(LineReader& r, std::string_view header_line, std::size_t text_si
         auto idx = parse_int(f[c]);
         if (!idx) r.fail("expected a vertex index, got " + quoted(f[c]));
         if (*idx < 0 || static_cast<std::uint64_t>(*idx) >= h.vertices)
-          r.fail("vertex index " + std::to_string(*idx) + " out of range (0.." +
-                 std::to_string(h.vertices) + ")");
+          r.fail("vertex index " + std::to_string(*idx) + " out of range (the file has " +
+                 std::to_string(h.vertices) + " vertices)");
         mesh.indices[3 * t + c] = static_cast<std::uint32_t>(*idx);
       }
     }
   }
   if (r.next(line)) r.fail("unexpected data after the last " + std::string(h.indexed ? "triangle" : "vertex"));
+  // An indexed file with no triangles draws nothing. Its vertices are dropped: a Mesh without
+  // indices is a triangle list, and those vertices would otherwise be drawn as triangles.
+  if (h.indexed && h.triangles == 0) mesh.vertices.clear();
   return mesh;
 }
 
