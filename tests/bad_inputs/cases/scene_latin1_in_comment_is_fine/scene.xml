@@ -1,0 +1,8 @@
+<!-- câmera e luz -->
+<world>
+  <group>
+    <models>
+      <model file="tri.3d"/>
+    </models>
+  </group>
+</world>

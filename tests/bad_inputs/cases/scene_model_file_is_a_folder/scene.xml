@@ -1,0 +1,7 @@
+<world>
+  <group>
+    <models>
+      <model file="folder"/>
+    </models>
+  </group>
+</world>

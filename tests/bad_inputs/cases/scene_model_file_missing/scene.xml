@@ -1,0 +1,7 @@
+<world>
+  <group>
+    <models>
+      <model file="nowhere.3d"/>
+    </models>
+  </group>
+</world>

@@ -1,0 +1,8 @@
+<world>
+  <group>
+    <models>
+      <model file="tri.3d"/>
+    </models>
+  </group>
+</world>
+<world/>

@@ -1,0 +1,7 @@
+<world>
+  <group>
+    <models>
+      <model file="tri.3d"><color><shininess value="500"/></color></model>
+    </models>
+  </group>
+</world>

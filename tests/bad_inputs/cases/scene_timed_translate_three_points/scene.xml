@@ -1,0 +1,10 @@
+<world>
+  <group>
+    <transform>
+      <translate time="10"><point x="0" y="0" z="0"/><point x="1" y="0" z="1"/><point x="2" y="0" z="0"/></translate>
+    </transform>
+    <models>
+      <model file="tri.3d"/>
+    </models>
+  </group>
+</world>

@@ -1,0 +1,4 @@
+<world>
+  <group>
+    <models>
+      <mo

@@ -1,0 +1,10 @@
+<world>
+  <lights>
+    <light type="laser" posx="0" posy="1" posz="0"/>
+  </lights>
+  <group>
+    <models>
+      <model file="tri.3d"/>
+    </models>
+  </group>
+</world>

@@ -1,0 +1,4 @@
+<world>
+<!-- never closed
+<group/>
+</world>

@@ -1,0 +1,7 @@
+<universe>
+  <group>
+    <models>
+      <model file="tri.3d"/>
+    </models>
+  </group>
+</universe>
