@@ -6,4 +6,5 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build}
 BUILD_DIR=$build "$root/scripts/build.sh"
 cd "$build"
+rm -rf test-scratch test-output  # left by the previous run
 ctest --output-on-failure --parallel "$(nproc)" "$@"

@@ -32,7 +32,8 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # Golden-image tests: render scenes of the project's own through OSMesa and compare with the
 # reviewed PNGs in tests/golden/. Re-bless (after looking at the new images): CG_BLESS=1 ctest -L golden
-add_library(cg_test_fixtures STATIC support/image_compare.cpp support/model_fixtures.cpp)
+add_library(cg_test_fixtures STATIC support/image_compare.cpp support/model_fixtures.cpp
+  support/xvfb.cpp)
 target_link_libraries(cg_test_fixtures PUBLIC cg_test_support cg_primitives cg_common)
 file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
 add_executable(render_tests ${render_sources})
@@ -47,7 +48,7 @@ target_compile_definitions(conformance_tests PRIVATE CG_GENERATOR_EXE="$<TARGET_
 add_dependencies(conformance_tests generator)
 gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conformance)
 
-# The real window under Xvfb (xvfb-run), driven by an input script and by xdotool.
+# The real window under Xvfb, driven by an input script and by xdotool.
 add_executable(window_tests window/window_test.cpp)
 target_link_libraries(window_tests PRIVATE cg_headless_osmesa cg_test_fixtures GTest::gtest_main)
 target_compile_definitions(window_tests PRIVATE CG_ENGINE_EXE="$<TARGET_FILE:engine>")

@@ -65,6 +65,7 @@ class Official : public ::testing::Test {
     }
   }
   static void TearDownTestSuite() {
+    if (folder_) fs::remove_all(*folder_);
     delete folder_;
     folder_ = nullptr;
     std::printf("\n%-10s %9s %9s %9s %8s %8s  %s\n", "scene", "precision", "recall", "F", "ours",

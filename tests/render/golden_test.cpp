@@ -1,5 +1,7 @@
 // Golden-image tests: scenes of the project's own (tests/data/golden_scenes) rendered through
 // OSMesa and compared with reviewed PNGs (tests/golden) by the rule in support/image_compare.hpp.
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "platform/headless_renderer.hpp"
@@ -18,7 +20,10 @@ class Golden : public ::testing::Test {
     folder_ = new std::string(cg::test::scratch_dir("golden"));
     cg::test::write_test_models(*folder_);
   }
-  static void TearDownTestSuite() { delete folder_; }
+  static void TearDownTestSuite() {
+    std::filesystem::remove_all(*folder_);
+    delete folder_;
+  }
 
   static cg::scene::Scene load(const std::string& name) {
     return cg::scene::load_scene(cg::test::copy_golden_scene(name, *folder_));

@@ -1,6 +1,9 @@
 #include "support/paths.hpp"
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <string>
 
 namespace cg::test {
 
@@ -17,7 +20,8 @@ bool official_available() {
 
 std::string scratch_dir(const std::string& name) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::path(binary_dir()) / "test-scratch" / name;
+  // One folder per process too: ctest runs each test of a suite as its own process, in parallel.
+  const fs::path dir = fs::path(binary_dir()) / "test-scratch" / (name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

@@ -1,4 +1,4 @@
-// The real window, under Xvfb: driven by an input script replayed through the viewer's event
+// The real window, under a private Xvfb: driven by an input script replayed through the viewer's event
 // queue (deterministic), and by real X events from xdotool. The scripted screenshot must equal a
 // reviewed golden and the headless frame of the same viewer state.
 #include <unistd.h>
@@ -14,6 +14,7 @@
 #include "support/model_fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
+#include "support/xvfb.hpp"
 #include "view/input_script.hpp"
 #include "view/viewer.hpp"
 
@@ -35,16 +36,20 @@ bool have(const char* tool) { return access(tool, X_OK) == 0; }
 class Window : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!have("/usr/bin/xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh)";
+    if (!have("/usr/bin/Xvfb")) GTEST_SKIP() << "Xvfb is not installed (scripts/install-deps.sh)";
     folder_ = cg::test::scratch_dir("window-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     cg::test::write_test_models(folder_);
     scene_path_ = cg::test::copy_golden_scene("animated", folder_);
   }
+  void TearDown() override {
+    if (!folder_.empty() && !HasFailure()) fs::remove_all(folder_);
+  }
   cg::test::ProcessResult under_xvfb(const std::vector<std::string>& command) {
-    std::vector<std::string> argv = {"/usr/bin/timeout", "60", "/usr/bin/xvfb-run", "-a", "-s",
-                                     "-screen 0 640x480x24"};
+    cg::test::Xvfb server;
+    if (server.display().empty()) return {-1, "", "Xvfb did not start"};
+    std::vector<std::string> argv = {"/usr/bin/timeout", "60"};
     argv.insert(argv.end(), command.begin(), command.end());
-    return cg::test::run_process(argv, folder_);
+    return cg::test::run_process(argv, folder_, {"DISPLAY=" + server.display()});
   }
   std::string folder_, scene_path_;
 };
