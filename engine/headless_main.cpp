@@ -10,6 +10,11 @@ namespace cg::engine {
 int run_headless(const scene::Scene& scene, const EngineOptions& options) {
   const int width = options.width > 0 ? options.width : scene.window.width;
   const int height = options.height > 0 ? options.height : scene.window.height;
+  if (width > platform::kMaxHeadlessSide || height > platform::kMaxHeadlessSide)
+    throw UserError(SourcePos{scene.file, 0},
+                    "window " + std::to_string(width) + "x" + std::to_string(height) +
+                        " is larger than headless rendering allows (" +
+                        std::to_string(platform::kMaxHeadlessSide) + " a side); pass --size WxH");
   platform::HeadlessRenderer renderer(scene, width, height);
   for (const std::string& w : renderer.renderer().warnings()) std::fprintf(stderr, "%s\n", w.c_str());
   for (int k = 0; k < options.frames; ++k) {
