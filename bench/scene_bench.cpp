@@ -6,7 +6,7 @@
 // Prints the median (and the 10th/90th percentiles) of:
 //   load       parse_scene on the text in memory, models read (they are small)
 //   load_file  load_scene from disk
-//   eval       anim::evaluate for one frame, storage reused, t stepping by 1/60 s
+//   eval       anim::Animator::evaluate for one frame, storage reused, t stepping by 1/60 s
 // Usage: bench_scene_bench [groups=10000]
 #include <unistd.h>
 
@@ -118,11 +118,12 @@ int main(int argc, char** argv) {
   constexpr int kFrames = 2000;
   std::vector<double> eval;
   cg::anim::Frame frame;
-  cg::anim::evaluate(scene, 0.0, frame);  // warm the storage
+  cg::anim::Animator animator(scene);  // what the renderers use: static runs pre-multiplied
+  animator.evaluate(0.0, frame);       // warm the storage
   double checksum = 0.0;
   for (int i = 0; i < kFrames; ++i) {
     const auto t0 = Clock::now();
-    cg::anim::evaluate(scene, i / 60.0, frame);
+    animator.evaluate(i / 60.0, frame);
     eval.push_back(ms_since(t0));
     checksum += frame.items.back().world[3][0];
   }

@@ -14,6 +14,7 @@ packages=(
   libstb-dev                                # PNG/JPEG reading and PNG writing
   libgtest-dev                              # tests
   xvfb xauth xdotool                        # driving the real window in tests
+  clang libclang-rt-14-dev                  # libFuzzer targets (scripts/fuzz.sh)
   time                                      # /usr/bin/time -v: peak memory in bench/
 )
 

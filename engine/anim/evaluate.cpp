@@ -63,24 +63,75 @@ glm::mat4 transform_matrix(const scene::Transform& transform, double t) {
       transform.op);
 }
 
-void evaluate(const scene::Scene& scene, double t, Frame& out) {
+Animator::Animator(const scene::Scene& scene) : scene_(scene), steps_(scene.groups.size()) {
+  for (std::size_t g = 0; g < scene.groups.size(); ++g) {
+    std::vector<Step>& steps = steps_[g];
+    bool open_run = false;  // the last step is a static run still taking products
+    for (const scene::Transform& tr : scene.groups[g].transforms) {
+      const bool timed = std::holds_alternative<scene::TimedRotate>(tr.op) ||
+                         std::holds_alternative<scene::TimedTranslate>(tr.op);
+      if (timed) {
+        steps.push_back({glm::mat4(1.0f), &tr});
+        open_run = false;
+      } else {
+        if (!open_run) steps.push_back({glm::mat4(1.0f), nullptr});
+        steps.back().fixed = steps.back().fixed * transform_matrix(tr, 0.0);
+        open_run = true;
+      }
+    }
+  }
+  group_world_.resize(scene.groups.size());
+}
+
+namespace {
+
+// m * [R 0; 0 1] without the full 4x4 product (the last column of m is untouched).
+void multiply_rotation(glm::mat4& m, const glm::mat3& r) {
+  const glm::vec4 c0 = m[0], c1 = m[1], c2 = m[2];
+  m[0] = c0 * r[0][0] + c1 * r[0][1] + c2 * r[0][2];
+  m[1] = c0 * r[1][0] + c1 * r[1][1] + c2 * r[1][2];
+  m[2] = c0 * r[2][0] + c1 * r[2][1] + c2 * r[2][2];
+}
+
+// m * translate(p).
+void multiply_translation(glm::mat4& m, const glm::vec3& p) { m[3] += m[0] * p.x + m[1] * p.y + m[2] * p.z; }
+
+glm::mat3 axis_rotation(float radians, const glm::vec3& unit_axis) {
+  return glm::mat3(glm::rotate(glm::mat4(1.0f), radians, unit_axis));
+}
+
+}  // namespace
+
+void Animator::evaluate(double t, Frame& out) {
   out.items.clear();
   out.paths.clear();
   // Pre-order storage means every parent's matrix is ready before its children need it.
-  static thread_local std::vector<glm::mat4> group_world;
-  group_world.resize(scene.groups.size());
-  for (std::size_t g = 0; g < scene.groups.size(); ++g) {
-    const scene::Group& group = scene.groups[g];
-    glm::mat4 m = group.parent >= 0 ? group_world[static_cast<std::size_t>(group.parent)] : glm::mat4(1.0f);
-    for (const scene::Transform& tr : group.transforms) {
-      if (const auto* path = std::get_if<scene::TimedTranslate>(&tr.op)) out.paths.push_back({m, path});
-      m = m * transform_matrix(tr, t);
+  for (std::size_t g = 0; g < scene_.groups.size(); ++g) {
+    const scene::Group& group = scene_.groups[g];
+    glm::mat4 m = group.parent >= 0 ? group_world_[static_cast<std::size_t>(group.parent)] : glm::mat4(1.0f);
+    for (const Step& step : steps_[g]) {
+      if (!step.timed) {
+        m = m * step.fixed;
+        continue;
+      }
+      // The same matrices as transform_matrix(), multiplied in without full 4x4 products.
+      if (const auto* path = std::get_if<scene::TimedTranslate>(&step.timed->op)) {
+        out.paths.push_back({m, path});
+        const CurveSample s = catmull_rom_loop(path->points, lap(t, path->period));
+        multiply_translation(m, s.position);
+        if (path->align) multiply_rotation(m, align_frame(s.derivative));
+      } else {
+        const auto& spin = std::get<scene::TimedRotate>(step.timed->op);
+        multiply_rotation(m, axis_rotation(static_cast<float>(lap(t, spin.period) * kTwoPi), safe_axis(spin.axis)));
+      }
     }
-    group_world[g] = m;
+    group_world_[g] = m;
     for (const scene::Model& model : group.models)
       out.items.push_back({m, model.mesh, model.texture, &model.material, &model, g});
   }
 }
+
+void evaluate(const scene::Scene& scene, double t, Frame& out) { Animator(scene).evaluate(t, out); }
 
 Frame evaluate(const scene::Scene& scene, double t) {
   Frame frame;

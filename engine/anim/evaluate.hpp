@@ -38,7 +38,26 @@ glm::mat4 transform_matrix(const scene::Transform& transform, double t);
 // evaluate.cpp for the choice of up). Columns are unit and orthogonal for any input.
 glm::mat3 align_frame(glm::vec3 tangent);
 
-// Fills `out` (reusing its storage) with every model's world matrix at time t.
+// Evaluates one Scene at any time, quickly: built once, it has every run of consecutive static
+// transforms of a group multiplied into one matrix, so a frame costs one product per run and per
+// timed transform. The Scene must outlive it and not change while it lives.
+class Animator {
+ public:
+  explicit Animator(const scene::Scene& scene);
+  // Fills `out` (reusing its storage) with every model's world matrix at time t.
+  void evaluate(double t, Frame& out);
+
+ private:
+  struct Step {
+    glm::mat4 fixed{1.0f};                     // a run of static transforms, or unused
+    const scene::Transform* timed = nullptr;   // a timed rotate or translate, or null
+  };
+  const scene::Scene& scene_;
+  std::vector<std::vector<Step>> steps_;  // per group
+  std::vector<glm::mat4> group_world_;
+};
+
+// The same as Animator(scene).evaluate(t, out), for one-off evaluations.
 void evaluate(const scene::Scene& scene, double t, Frame& out);
 Frame evaluate(const scene::Scene& scene, double t);
 

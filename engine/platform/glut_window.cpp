@@ -29,6 +29,7 @@ struct WindowState {
   scene::Scene* scene = nullptr;
   std::unique_ptr<view::Viewer> viewer;
   std::unique_ptr<render::Renderer> renderer;
+  std::unique_ptr<anim::Animator> animator;
   anim::Frame frame;
   std::string title;
   // Script replay: steps run in order; the clock moves only by their `advance`.
@@ -101,7 +102,7 @@ void display() {
   if (g->closing) return;
 
   view::Viewer& v = *g->viewer;
-  anim::evaluate(*g->scene, v.clock().time(), g->frame);
+  g->animator->evaluate(v.clock().time(), g->frame);
   g->renderer->draw(g->frame, render::view_from_camera(v.camera(), v.width(), v.height()), v.options());
   if (screenshot) save_screenshot(*screenshot);
   if (v.take_screenshot_request()) {
@@ -193,6 +194,7 @@ int run_window(scene::Scene& scene, const EngineOptions& options, int argc, char
   }
   state.viewer = std::make_unique<view::Viewer>(scene.camera, render_options, options.time, width, height);
   state.renderer = std::make_unique<render::Renderer>(scene);
+  state.animator = std::make_unique<anim::Animator>(scene);
   for (const std::string& w : state.renderer->warnings()) std::fprintf(stderr, "%s\n", w.c_str());
   if (!state.scripted) std::fputs(view::key_bindings_text().c_str(), stdout);
   std::fflush(stdout);

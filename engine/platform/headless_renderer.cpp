@@ -8,7 +8,7 @@ namespace cg::platform {
 
 HeadlessRenderer::HeadlessRenderer(const scene::Scene& scene, int width, int height)
     : scene_(scene), context_(make_headless_context(width, height)),
-      renderer_(std::make_unique<render::Renderer>(scene)) {}
+      renderer_(std::make_unique<render::Renderer>(scene)), animator_(scene) {}
 
 HeadlessRenderer::~HeadlessRenderer() {
   renderer_.reset();  // GL objects go before the context that owns them
@@ -21,14 +21,14 @@ Image HeadlessRenderer::render(double t, const render::RenderOptions& options) {
 
 Image HeadlessRenderer::render(double t, const render::RenderOptions& options,
                                const scene::Camera& camera) {
-  anim::evaluate(scene_, t, frame_);
+  animator_.evaluate(t, frame_);
   renderer_->draw(frame_, render::view_from_camera(camera, context_->width(), context_->height()),
                   options);
   return render::read_framebuffer(context_->width(), context_->height());
 }
 
 void HeadlessRenderer::draw_only(double t, const render::RenderOptions& options) {
-  anim::evaluate(scene_, t, frame_);
+  animator_.evaluate(t, frame_);
   renderer_->draw(frame_,
                   render::view_from_camera(scene_.camera, context_->width(), context_->height()),
                   options);

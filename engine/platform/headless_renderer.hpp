@@ -32,6 +32,7 @@ class HeadlessRenderer {
   const scene::Scene& scene_;
   std::unique_ptr<HeadlessContext> context_;
   std::unique_ptr<render::Renderer> renderer_;
+  anim::Animator animator_;
   anim::Frame frame_;
 };
 
