@@ -1,7 +1,9 @@
 #pragma once
 // A (cols+1) x (rows+1) vertex grid, the building block of every primitive. Vertex (i, j) comes
 // from `make(i, j)`; i runs "right" and j "up" as seen from the front, so the triangles
-// (i,j) (i+1,j) (i+1,j+1) and (i,j) (i+1,j+1) (i,j+1) are counter-clockwise from the front.
+// (i,j) (i+1,j) (i,j+1) and (i+1,j) (i+1,j+1) (i,j+1) are counter-clockwise from the front.
+// Each cell is split along its (i+1,j)-(i,j+1) diagonal, as the course staff's generator splits
+// it, so our wireframes line up with the staff's screenshots.
 // A collapsed row (a pole or apex, all its vertices at one point) gets one triangle per cell
 // instead of two, so no triangle is degenerate.
 #include <cstdint>
@@ -20,11 +22,11 @@ inline void reserve(Mesh& mesh, std::size_t vertices, std::size_t triangles) {
 enum class Collapse { kNone, kBottomRow, kTopRow, kBoth };
 
 // In a collapsed row each vertex serves one cell only: vertex i of the bottom row is corner of
-// cell i, vertex i of the top row of cell i-1 (see the triangles in add_grid). Returns that cell's
+// cell i-1, vertex i of the top row of cell i (see the triangles in add_grid). Returns that cell's
 // middle in cell units (i + 0.5 or i - 0.5), clamped to [0, cols] for the one unused vertex, so
 // a pole's texture coordinate and an apex's normal can be the cell's own.
 inline double collapsed_cell_middle(int i, int cols, bool top_row) {
-  const double middle = top_row ? i - 0.5 : i + 0.5;
+  const double middle = top_row ? i + 0.5 : i - 0.5;
   return middle < 0 ? 0 : (middle > cols ? cols : middle);
 }
 
@@ -40,8 +42,8 @@ void add_grid(Mesh& mesh, int cols, int rows, Collapse collapse, MakeVertex make
     for (int i = 0; i < cols; ++i) {
       const std::uint32_t a = base + static_cast<std::uint32_t>(j) * stride + static_cast<std::uint32_t>(i);
       const std::uint32_t b = a + 1, c = a + stride + 1, d = a + stride;
-      if (!(bottom && j == 0)) mesh.indices.insert(mesh.indices.end(), {a, b, c});
-      if (!(top && j == rows - 1)) mesh.indices.insert(mesh.indices.end(), {a, c, d});
+      if (!(bottom && j == 0)) mesh.indices.insert(mesh.indices.end(), {a, b, d});
+      if (!(top && j == rows - 1)) mesh.indices.insert(mesh.indices.end(), {b, c, d});
     }
 }
 

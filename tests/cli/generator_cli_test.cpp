@@ -126,7 +126,8 @@ TEST(GeneratorCli, obj_extension_writes_wavefront_obj) {
   EXPECT_NE(text.find("\nv "), std::string::npos);
   EXPECT_NE(text.find("\nvn "), std::string::npos);
   EXPECT_NE(text.find("\nvt "), std::string::npos);
-  EXPECT_NE(text.find("\nf 1/1/1 "), std::string::npos);
+  // Faces name position/texcoord/normal, one index each, counted from 1.
+  EXPECT_TRUE(std::regex_search(text, std::regex("\nf ([1-9][0-9]*)/\\1/\\1 ([1-9][0-9]*)/\\2/\\2 "))) << text.substr(0, 200);
 }
 
 TEST(GeneratorCli, every_primitive_writes_a_readable_file) {

@@ -21,10 +21,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Chosen from the measured scores (see the table this test prints): every scene scores above
-// 0.90 when drawn right, while a wrong convention (a model mirrored, rotated the wrong way,
-// scaled before instead of after translating) drops a scene below 0.6.
-constexpr double kMinWireF = 0.85;
+// Chosen from the measured scores (the table this test prints): the static scenes score 0.97 to
+// 1.00, since our grids split their cells along the staff's diagonal. The other diagonal alone
+// drops test_1_4 to 0.74; a mirrored model, a rotation the wrong way or a scale applied before
+// instead of after a translate drops a scene far lower.
+constexpr double kMinWireF = 0.95;
+// test_3_1 is matched over the unknown time of its screenshot, and its curve is sampled
+// differently by the staff: it scores 0.86 at its best time; any wrong path or turn is far below.
+constexpr double kMinWireFAnimated = 0.83;
 
 // Phase 4 is filled and lit: the non-black areas must overlap (IoU) and, where both are drawn,
 // colours must be close (mean absolute channel difference, 0..255). Thresholds: kMinFillIoU and
@@ -192,7 +196,7 @@ TEST_F(Official, test_3_1_at_its_best_matching_time) {
   char note[64];
   std::snprintf(note, sizeof note, "best t = %.2f s", best_t);
   record("test_3_1", best, note);
-  EXPECT_GE(best.f_score, kMinWireF) << "best time " << best_t;
+  EXPECT_GE(best.f_score, kMinWireFAnimated) << "best time " << best_t;
 }
 
 }  // namespace

@@ -129,7 +129,7 @@ TEST(ModelIo, header_names_layout_counts_and_attributes) {
       write_and_read_text(cg::primitives::plane(2, 1), cg::ModelFormat::kIndexed, "h.3d.indexed");
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "#cg3d version=1 layout=indexed vertices=4 triangles=2 attributes=position,normal,texcoord");
-  EXPECT_NE(text.find("\n0 1 3\n"), std::string::npos) << text;  // one triangle a line
+  EXPECT_NE(text.find("\n0 1 2\n1 3 2\n"), std::string::npos) << text;  // one triangle a line
   EXPECT_EQ(text.find("-0"), std::string::npos) << "negative zero is written as 0";
 }
 
