@@ -8,6 +8,8 @@ add_library(cg_common STATIC
   src/patch.cpp
   src/catmull_rom.cpp
   src/image.cpp
+  src/text_buffer.cpp
 )
 target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(cg_common PUBLIC cg_glm PRIVATE stb)
+find_package(Threads REQUIRED)
+target_link_libraries(cg_common PUBLIC cg_glm Threads::Threads PRIVATE stb)

@@ -1,7 +1,10 @@
 #include "cg/model_io.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <future>
+#include <thread>
 #include <limits>
 #include <map>
 #include <optional>
@@ -10,6 +13,7 @@
 #include "cg/error.hpp"
 #include "cg/output_file.hpp"
 #include "cg/text.hpp"
+#include "cg/text_buffer.hpp"
 
 namespace cg {
 
@@ -29,7 +33,8 @@ std::string attribute_list(unsigned attributes) {
   return out;
 }
 
-void put_vertex(OutputFile& out, const Vertex& v, unsigned attributes) {
+template <typename Sink>
+void put_vertex(Sink& out, const Vertex& v, unsigned attributes) {
   out.put_float(v.position.x), out.put(' '), out.put_float(v.position.y), out.put(' ');
   out.put_float(v.position.z);
   if (attributes & kNormal) {
@@ -40,6 +45,34 @@ void put_vertex(OutputFile& out, const Vertex& v, unsigned attributes) {
     out.put(' '), out.put_float(v.uv.x), out.put(' '), out.put_float(v.uv.y);
   }
   out.put('\n');
+}
+
+// Formats items [0, count) with format(sink, begin, end) and writes them in order. Large runs are
+// cut into chunks formatted two at a time, one on another thread, into small buffers: the text
+// is the same as sequential formatting, in about half the time on two cores, and memory stays at
+// two chunks.
+template <typename Format>
+void write_formatted(OutputFile& out, std::size_t count, Format format) {
+  constexpr std::size_t kChunk = 16384;
+  if (count < 2 * kChunk || std::thread::hardware_concurrency() < 2) {
+    format(out, 0, count);
+    return;
+  }
+  TextBuffer mine, theirs;
+  for (std::size_t begin = 0; begin < count; begin += 2 * kChunk) {
+    const std::size_t middle = std::min(begin + kChunk, count), end = std::min(begin + 2 * kChunk, count);
+    theirs.clear();
+    std::future<void> other;
+    if (middle < end)
+      other = std::async(std::launch::async, [&] { format(theirs, middle, end); });
+    mine.clear();
+    format(mine, begin, middle);
+    out.put(mine.view());
+    if (other.valid()) {
+      other.get();
+      out.put(theirs.view());
+    }
+  }
 }
 
 // Writes the header and the data. A triangle list is written straight from the mesh's corners
@@ -54,15 +87,21 @@ void write_cg3d(OutputFile& out, const Mesh& mesh, bool indexed) {
   out.put(" attributes="), out.put(attribute_list(mesh.attributes));
   out.put('\n');
   if (!indexed) {
-    for (std::size_t k = 0; k < corners; ++k)
-      put_vertex(out, mesh.corner(k / 3, static_cast<int>(k % 3)), mesh.attributes);
+    write_formatted(out, corners, [&](auto& sink, std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k)
+        put_vertex(sink, mesh.corner(k / 3, static_cast<int>(k % 3)), mesh.attributes);
+    });
     return;
   }
-  for (const Vertex& v : mesh.vertices) put_vertex(out, v, mesh.attributes);
-  for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
-    out.put_uint(mesh.indices[i]), out.put(' '), out.put_uint(mesh.indices[i + 1]);
-    out.put(' '), out.put_uint(mesh.indices[i + 2]), out.put('\n');
-  }
+  write_formatted(out, mesh.vertices.size(), [&](auto& sink, std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) put_vertex(sink, mesh.vertices[k], mesh.attributes);
+  });
+  write_formatted(out, mesh.triangle_count(), [&](auto& sink, std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t) {
+      const std::uint32_t* i = &mesh.indices[3 * t];
+      sink.put_uint(i[0]), sink.put(' '), sink.put_uint(i[1]), sink.put(' '), sink.put_uint(i[2]), sink.put('\n');
+    }
+  });
 }
 
 void write_obj(OutputFile& out, const Mesh& mesh) {

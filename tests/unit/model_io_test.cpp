@@ -89,6 +89,16 @@ TEST(ModelIo, triangle_list_round_trip_is_bit_exact) {
   expect_same_floats(back, cg::expand(mesh));
 }
 
+// Large meshes are formatted in chunks on two threads: the text must come out in order.
+TEST(ModelIo, large_meshes_written_in_parallel_chunks_round_trip_in_order) {
+  const cg::Mesh mesh = cg::primitives::sphere(1, 300, 250);  // 75 551 vertices, 149 400 triangles
+  const cg::Mesh indexed = round_trip(mesh, cg::ModelFormat::kIndexed, "big.3d.indexed");
+  EXPECT_EQ(indexed.indices, mesh.indices);
+  expect_same_floats(indexed, mesh);
+  const cg::Mesh list = round_trip(mesh, cg::ModelFormat::kTriangles, "big.3d");
+  expect_same_floats(list, cg::expand(mesh));
+}
+
 TEST(ModelIo, obj_round_trip_is_bit_exact) {
   const cg::Mesh mesh = awkward_mesh();
   const cg::Mesh back = round_trip(mesh, cg::ModelFormat::kObj, "a.obj");
