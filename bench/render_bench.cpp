@@ -3,8 +3,8 @@
 //   tri4m      - a scene of 4 million triangles (two indexed spheres of 2 M),
 //   models5000 - 5 000 models sharing one mesh,
 //   demo       - the solar-system demo (examples/solar.xml; needs the built example models),
-// each through the engine (load_scene + HeadlessRenderer) and through a bare program that draws
-// the same buffers with raw GL and no engine in between (the floor on this machine).
+// each through the engine (load_scene + HeadlessRenderer) and, but for the demo, through a bare
+// program that draws the same buffers with raw GL and no engine in between (the floor here).
 // Frames are 800x800 through OSMesa (llvmpipe). Each case runs in its own process so that its
 // peak memory is its own. Usage: bench_render_bench [case [engine|bare]]
 #include <sys/resource.h>
@@ -176,6 +176,7 @@ Result run_bare(const std::string& scene_path) {
   const float dir[4] = {0.4f, 1.0f, 0.6f, 0.0f};
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
+  glEnableClientState(GL_TEXTURE_COORD_ARRAY);  // the same vertex arrays the engine feeds
   auto frame = [&] {
     glViewport(0, 0, kSize, kSize);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -192,6 +193,7 @@ Result run_bare(const std::string& scene_path) {
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[mesh].ibo);
         glVertexPointer(3, GL_FLOAT, sizeof(cg::Vertex), nullptr);
         glNormalPointer(GL_FLOAT, sizeof(cg::Vertex), reinterpret_cast<const void*>(12));
+        glTexCoordPointer(2, GL_FLOAT, sizeof(cg::Vertex), reinterpret_cast<const void*>(24));
         bound = mesh;
       }
       glDrawElements(GL_TRIANGLES, buffers[mesh].count, GL_UNSIGNED_INT, nullptr);
@@ -228,7 +230,7 @@ int run_case(const std::string& name, const std::string& mode, const std::string
   const Result r = mode == "bare" ? run_bare(scene) : run_engine(scene);
   std::printf("%-11s %-6s %10zu %10.3f %10.2f %10.1f %10.1f\n", name.c_str(), mode.c_str(), r.triangles,
               r.load_s, r.frame_ms, r.vertex_bytes / 1048576.0, peak_rss_mib());
-  if (name != "demo") fs::remove_all(dir);
+  if (name != "demo" && !std::getenv("CG_BENCH_KEEP")) fs::remove_all(dir);
   return 0;
 }
 
@@ -243,6 +245,8 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   for (const char* name : {"teapot100", "tri4m", "models5000", "demo"})
     for (const char* mode : {"engine", "bare"}) {
+      // The bare program draws static meshes only: the animated, textured demo has no floor here.
+      if (std::string(name) == "demo" && std::string(mode) == "bare") continue;
       const pid_t pid = fork();
       if (pid == 0) {
         const char* args[] = {argv[0], name, mode, nullptr};

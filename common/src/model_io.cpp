@@ -1,7 +1,12 @@
 #include "cg/model_io.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <array>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <cstdint>
 #include <future>
 #include <thread>
@@ -137,31 +142,78 @@ void write_obj(OutputFile& out, const Mesh& mesh) {
 
 // ---- reading -------------------------------------------------------------------------------
 
-// Splits text into lines and whitespace-separated fields, tracking the line number.
+// Splits text into lines, tracking the line number. Reads either text already in memory or a file
+// in blocks (so reading a model never holds its whole text: peak memory stays near the mesh's).
+// A line returned by next() stays valid until the following call.
 class LineReader {
  public:
-  LineReader(std::string_view text, const std::string& name) : text_(text), name_(name) {}
+  LineReader(std::string_view text, const std::string& name) : name_(name) {
+    data_ = text.data();
+    size_ = text.size();
+  }
+  LineReader(std::FILE* file, const std::string& name) : name_(name), file_(file) { refill(); }
 
   // Next line that is not blank; false at end of text.
   bool next(std::string_view& line) {
-    while (pos_ < text_.size()) {
-      auto end = text_.find('\n', pos_);
-      if (end == std::string_view::npos) end = text_.size();
-      line = text_.substr(pos_, end - pos_);
-      pos_ = end + 1;
+    while (take_line(line)) {
       ++line_;
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
       if (!trim(line).empty()) return true;
     }
     return false;
   }
+  // Skips a UTF-8 byte-order mark at the very start.
+  void skip_bom() {
+    if (size_ - pos_ >= 3 && std::memcmp(data_ + pos_, "\xEF\xBB\xBF", 3) == 0) pos_ += 3;
+  }
   int line() const { return line_; }
   SourcePos here() const { return SourcePos{name_, line_}; }
   [[noreturn]] void fail(const std::string& what) const { throw UserError(here(), what); }
 
  private:
-  std::string_view text_;
+  static constexpr std::size_t kBlock = std::size_t{1} << 20;
+
+  bool take_line(std::string_view& line) {
+    for (;;) {
+      const char* begin = data_ + pos_;
+      const std::size_t available = size_ - pos_;
+      if (const void* nl = std::memchr(begin, '\n', available)) {
+        const auto length = static_cast<std::size_t>(static_cast<const char*>(nl) - begin);
+        line = std::string_view(begin, length);
+        pos_ += length + 1;
+        return true;
+      }
+      if (!refill()) {
+        if (size_ == pos_) return false;
+        line = std::string_view(data_ + pos_, size_ - pos_);  // last line, no newline
+        pos_ = size_;
+        return true;
+      }
+    }
+  }
+
+  // Streaming only: keeps the unread rest, reads the next block after it. False at end of file.
+  bool refill() {
+    if (!file_) return false;
+    const std::size_t rest = size_ - pos_;
+    if (pos_ > 0 && rest > 0) std::memmove(buffer_.data(), buffer_.data() + pos_, rest);
+    pos_ = 0;
+    size_ = rest;
+    if (buffer_.size() < rest + kBlock) buffer_.resize(rest + kBlock);
+    const std::size_t got = std::fread(buffer_.data() + rest, 1, kBlock, file_);
+    if (std::memchr(buffer_.data() + rest, '\0', got))
+      throw UserError(SourcePos{name_, 0}, "not a text model file (contains NUL bytes)");
+    size_ += got;
+    data_ = buffer_.data();
+    if (got == 0 && std::ferror(file_)) throw UserError(SourcePos{name_, 0}, "cannot read (is it a folder?)");
+    return got > 0;
+  }
+
   const std::string& name_;
+  std::FILE* file_ = nullptr;
+  std::vector<char> buffer_;
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
   std::size_t pos_ = 0;
   int line_ = 0;
 };
@@ -460,19 +512,40 @@ std::uint64_t write_model_file(const std::string& path, const Mesh& mesh, ModelF
   return bytes;
 }
 
-Mesh parse_model(std::string_view text, const std::string& name) {
-  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
-  if (text.find('\0') != std::string_view::npos)
-    throw UserError(SourcePos{name, 0}, "not a text model file (contains NUL bytes)");
-  LineReader r(text, name);
+namespace {
+
+// Any form, told by its first line. `total_size` is the whole text's size in bytes.
+Mesh parse_lines(LineReader& r, std::uint64_t total_size, const std::string& name) {
+  r.skip_bom();
   std::string_view first;
   if (!r.next(first)) throw UserError(SourcePos{name, 0}, "model file is empty");
   const std::string_view t = trim(first);
-  if (t.substr(0, kMagic.size()) == kMagic) return parse_cg3d(r, t, text.size());
+  if (t.substr(0, kMagic.size()) == kMagic) return parse_cg3d(r, t, total_size);
   if (looks_like_obj(first)) return parse_obj(r, first);
   return parse_legacy(r, first);
 }
 
-Mesh read_model_file(const std::string& path) { return parse_model(read_file(path), path); }
+}  // namespace
+
+Mesh parse_model(std::string_view text, const std::string& name) {
+  if (text.find('\0') != std::string_view::npos)
+    throw UserError(SourcePos{name, 0}, "not a text model file (contains NUL bytes)");
+  LineReader r(text, name);
+  return parse_lines(r, text.size(), name);
+}
+
+Mesh read_model_file(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw UserError(SourcePos{path, 0}, std::string("cannot open: ") + std::strerror(errno));
+  struct Closer {
+    std::FILE* f;
+    ~Closer() { std::fclose(f); }
+  } closer{f};
+  struct stat info {};
+  if (fstat(fileno(f), &info) != 0 || S_ISDIR(info.st_mode))
+    throw UserError(SourcePos{path, 0}, "cannot read (is it a folder?)");
+  LineReader r(f, path);
+  return parse_lines(r, static_cast<std::uint64_t>(info.st_size), path);
+}
 
 }  // namespace cg
