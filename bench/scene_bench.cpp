@@ -131,6 +131,6 @@ int main(int argc, char** argv) {
   print("load_file", stats(load_file), kLoadRuns);
   print("eval", stats(eval), kFrames);
   std::printf("(checksum %g)\n", checksum);
-  fs::remove_all(dir);
+  if (!std::getenv("CG_BENCH_KEEP")) fs::remove_all(dir);
   return 0;
 }

@@ -13,9 +13,12 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586476925;
 
 // Fraction of a lap at time t, in [0, 1), computed in double so long runs stay exact.
+// t / period - floor(t / period), without fmod's cost: the quotient is exact to an ulp of
+// t / period, so at t = 1e6 s the fraction is off by ~1e-16 laps at most.
 double lap(double t, double period) {
-  const double f = std::fmod(t, period) / period;
-  return f < 0.0 ? f + 1.0 : f;
+  const double q = t / period;
+  const double f = q - std::floor(q);
+  return f < 1.0 ? f : 0.0;  // q just below an integer can round f up to 1
 }
 
 glm::vec3 safe_axis(glm::vec3 axis) {
@@ -71,7 +74,8 @@ Animator::Animator(const scene::Scene& scene) : scene_(scene), steps_(scene.grou
       const bool timed = std::holds_alternative<scene::TimedRotate>(tr.op) ||
                          std::holds_alternative<scene::TimedTranslate>(tr.op);
       if (timed) {
-        steps.push_back({glm::mat4(1.0f), &tr});
+        const auto* spin = std::get_if<scene::TimedRotate>(&tr.op);
+        steps.push_back({glm::mat4(1.0f), &tr, spin ? safe_axis(spin->axis) : glm::vec3(0.0f, 1.0f, 0.0f)});
         open_run = false;
       } else {
         if (!open_run) steps.push_back({glm::mat4(1.0f), nullptr});
@@ -96,8 +100,12 @@ void multiply_rotation(glm::mat4& m, const glm::mat3& r) {
 // m * translate(p).
 void multiply_translation(glm::mat4& m, const glm::vec3& p) { m[3] += m[0] * p.x + m[1] * p.y + m[2] * p.z; }
 
-glm::mat3 axis_rotation(float radians, const glm::vec3& unit_axis) {
-  return glm::mat3(glm::rotate(glm::mat4(1.0f), radians, unit_axis));
+// The rotation by `radians` about `unit_axis` (right-handed, as glRotate), by Rodrigues' formula.
+glm::mat3 axis_rotation(float radians, const glm::vec3& a) {
+  const float c = std::cos(radians), s = std::sin(radians), k = 1.0f - c;
+  return glm::mat3(glm::vec3(c + k * a.x * a.x, k * a.x * a.y + s * a.z, k * a.x * a.z - s * a.y),
+                   glm::vec3(k * a.x * a.y - s * a.z, c + k * a.y * a.y, k * a.y * a.z + s * a.x),
+                   glm::vec3(k * a.x * a.z + s * a.y, k * a.y * a.z - s * a.x, c + k * a.z * a.z));
 }
 
 }  // namespace
@@ -122,7 +130,7 @@ void Animator::evaluate(double t, Frame& out) {
         if (path->align) multiply_rotation(m, align_frame(s.derivative));
       } else {
         const auto& spin = std::get<scene::TimedRotate>(step.timed->op);
-        multiply_rotation(m, axis_rotation(static_cast<float>(lap(t, spin.period) * kTwoPi), safe_axis(spin.axis)));
+        multiply_rotation(m, axis_rotation(static_cast<float>(lap(t, spin.period) * kTwoPi), step.axis));
       }
     }
     group_world_[g] = m;

@@ -51,6 +51,7 @@ class Animator {
   struct Step {
     glm::mat4 fixed{1.0f};                     // a run of static transforms, or unused
     const scene::Transform* timed = nullptr;   // a timed rotate or translate, or null
+    glm::vec3 axis{0.0f, 1.0f, 0.0f};          // a timed rotate's axis, made unit once
   };
   const scene::Scene& scene_;
   std::vector<std::vector<Step>> steps_;  // per group
