@@ -39,8 +39,9 @@ target_link_libraries(cg_render PUBLIC cg_engine_core)
 # Headless rendering, twice: through EGL (the engine's --headless, with libGL's dispatch) and
 # through OSMesa (the test suite and benchmarks). headless_renderer.cpp is compiled into each so
 # that its call to make_headless_context binds to that library's context.
-add_library(cg_headless_egl STATIC platform/egl_context.cpp platform/headless_renderer.cpp)
-target_link_libraries(cg_headless_egl PUBLIC cg_render OpenGL::EGL OpenGL::GL)
+add_library(cg_headless_egl STATIC platform/egl_context.cpp platform/headless_renderer.cpp
+  platform/dri_pin.cpp)
+target_link_libraries(cg_headless_egl PUBLIC cg_render OpenGL::EGL OpenGL::GL ${CMAKE_DL_LIBS})
 
 add_library(cg_headless_osmesa STATIC platform/osmesa_context.cpp platform/headless_renderer.cpp)
 target_link_libraries(cg_headless_osmesa PUBLIC cg_render ${OSMESA_LIBRARY})

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "platform/dri_pin.hpp"
 #include "platform/headless_context.hpp"
 #include "render/gl.hpp"
 
@@ -32,6 +33,7 @@ class EglContext final : public HeadlessContext {
     if (context_ == EGL_NO_CONTEXT) fail("eglCreateContext failed");
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       fail("eglMakeCurrent without a surface failed");
+    pin_dri_drivers();
 
     glGenFramebuffers(1, &framebuffer_);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);

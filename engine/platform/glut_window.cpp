@@ -15,6 +15,7 @@
 #include "cg/image.hpp"
 #include "cg/text.hpp"
 #include "headless_main.hpp"
+#include "platform/dri_pin.hpp"
 #include "render/readback.hpp"
 #include "render/renderer.hpp"
 #include "render/view_setup.hpp"
@@ -184,6 +185,7 @@ int run_window(scene::Scene& scene, const EngineOptions& options, int argc, char
   glutInitWindowSize(width, height);
   state.title = base_name(scene.file);
   glutCreateWindow(state.title.c_str());
+  platform::pin_dri_drivers();
   const GLenum glew = glewInit();
   // GLEW_ERROR_NO_GLX_DISPLAY cannot happen here (GLUT made a GLX window); any other error or a
   // context without vertex buffer objects is the end.

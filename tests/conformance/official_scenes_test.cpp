@@ -121,7 +121,8 @@ class Official : public ::testing::Test {
   }
   static cg::Image staff_picture(const std::string& phase, const std::string& png) {
     const cg::Image window = cg::read_image(cg::test::official_dir() + "/" + phase + "/" + png);
-    return cg::test::crop(window, 1, 31, 512, 512);
+    const auto area = cg::test::staff_drawing_area(window);
+    return cg::test::crop(window, area.x, area.y, 512, 512);
   }
   static std::map<std::string, std::string>& table() {
     static std::map<std::string, std::string> rows;
@@ -197,6 +198,23 @@ TEST_F(Official, test_3_1_at_its_best_matching_time) {
   std::snprintf(note, sizeof note, "best t = %.2f s", best_t);
   record("test_3_1", best, note);
   EXPECT_GE(best.f_score, kMinWireFAnimated) << "best time " << best_t;
+}
+
+}  // namespace
+
+namespace {
+
+// The drawing area is found in every screenshot, however it was cut.
+TEST(StaffScreenshots, drawing_area_is_found_below_the_title_bar_and_inside_the_frame) {
+  if (!cg::test::official_available()) GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir();
+  const std::pair<const char*, cg::test::DrawingArea> expected[] = {
+      {"phase_1/test_1_1.png", {1, 31}}, {"phase_2/test_2_2.png", {1, 31}},
+      {"phase_2/test_2_3.png", {1, 30}}, {"phase_2/test_2_4.png", {0, 31}}, {"phase_4/4_6.png", {1, 31}}};
+  for (const auto& [file, area] : expected) {
+    const auto found = cg::test::staff_drawing_area(cg::read_image(cg::test::official_dir() + "/" + file));
+    EXPECT_EQ(found.x, area.x) << file;
+    EXPECT_EQ(found.y, area.y) << file;
+  }
 }
 
 }  // namespace

@@ -139,6 +139,28 @@ FillScore fill_score(const Image& ours, const Image& theirs, int threshold) {
   return s;
 }
 
+DrawingArea staff_drawing_area(const Image& window) {
+  auto luminance = [&](int x, int y) {
+    const std::uint8_t* p = window.at(x, y);
+    return (p[0] + p[1] + p[2]) / 3;
+  };
+  DrawingArea area;
+  // The title bar is white: the drawing area starts below its last white row.
+  for (int y = 0; y < std::min(window.height, 40); ++y) {
+    long sum = 0;
+    for (int x = window.width / 4; x < 3 * window.width / 4; ++x) sum += luminance(x, y);
+    if (sum / (window.width / 2) > 200) area.y = y + 1;
+  }
+  // A grey 1-pixel frame on the left, where the screenshot kept it.
+  bool frame = true;
+  for (int y = area.y; y < std::min(window.height, area.y + 400); y += 37) {
+    const int l = luminance(0, y);
+    frame = frame && l >= 30 && l <= 90;
+  }
+  area.x = frame ? 1 : 0;
+  return area;
+}
+
 Image crop(const Image& image, int x0, int y0, int width, int height) {
   Image out;
   out.width = width;
@@ -146,8 +168,14 @@ Image crop(const Image& image, int x0, int y0, int width, int height) {
   out.pixels.resize(static_cast<std::size_t>(width) * height * 4);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
-      const std::uint8_t* src = image.at(x0 + x, y0 + y);
-      std::copy(src, src + 4, out.at(x, y));
+      std::uint8_t* dst = out.at(x, y);
+      const int sx = x0 + x, sy = y0 + y;
+      if (sx < 0 || sy < 0 || sx >= image.width || sy >= image.height) {
+        dst[0] = dst[1] = dst[2] = 0, dst[3] = 255;  // outside the image: black
+        continue;
+      }
+      const std::uint8_t* src = image.at(sx, sy);
+      std::copy(src, src + 4, dst);
     }
   return out;
 }

@@ -48,7 +48,15 @@ struct FillScore {
 };
 FillScore fill_score(const Image& ours, const Image& theirs, int threshold = 12);
 
-// The staff screenshots are whole windows: crop the drawing area (x in [1,513), y in [31,543)).
+// The staff screenshots are whole windows, usually 514x544 with the drawing area at (1, 31), but
+// some were cut a few pixels differently (test_2_2 is 515 wide, test_2_3 540 high and starts at
+// row 30, test_2_4 has no left frame). Finds the drawing area's top-left corner: below the white
+// title bar, right of the grey frame where there is one.
+struct DrawingArea {
+  int x = 0, y = 0;
+};
+DrawingArea staff_drawing_area(const Image& window);
+// The width x height area at (x, y); what lies outside the image comes out black.
 Image crop(const Image& image, int x, int y, int width, int height);
 
 }  // namespace cg::test
