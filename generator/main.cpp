@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
   }
   const std::vector<std::string> values(words.begin() + 1, words.end() - 1);
   std::string out = words.back();
+  if (out.empty()) return usage_error("the output file name is empty");
 
   try {
     const cg::generator::Plan plan = command->plan(values);

@@ -1,5 +1,6 @@
 #include "cg/output_file.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,6 +14,9 @@ namespace cg {
 
 OutputFile::OutputFile(std::string path)
     : path_(std::move(path)), buffer_(std::size_t{1} << 20) {
+  struct stat info {};
+  if (::stat(path_.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
+    throw UserError(SourcePos{path_, 0}, "is a folder; give a file name to write");
   temp_path_ = path_ + ".tmp-" + std::to_string(::getpid());
   file_ = std::fopen(temp_path_.c_str(), "wb");
   if (!file_)

@@ -60,12 +60,35 @@ bool iequals(std::string_view a, std::string_view b) {
   return true;
 }
 
+namespace {
+// Length of the valid UTF-8 sequence starting at s[i], or 0 if the bytes there are not one.
+std::size_t utf8_sequence(std::string_view s, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = byte(i);
+  const std::size_t n = c >= 0xF0 && c <= 0xF4 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 && c <= 0xDF ? 2 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+  return n;
+}
+}  // namespace
+
 std::string quoted(std::string_view value) {
   constexpr std::size_t kMax = 40;
   std::string out = "\"";
-  for (std::size_t i = 0; i < value.size() && i < kMax; ++i) {
+  std::size_t i = 0;
+  for (; i < value.size() && i < kMax; ++i) {
     const unsigned char c = static_cast<unsigned char>(value[i]);
-    if (c < 0x20 || c == 0x7f) {
+    if (c >= 0x80) {
+      // Valid UTF-8 (a file name in Portuguese) is kept; any other byte is escaped, so messages
+      // stay valid UTF-8 whatever encoding the input had.
+      if (const std::size_t n = utf8_sequence(value, i)) {
+        out.append(value.substr(i, n));
+        i += n - 1;
+        continue;
+      }
+    }
+    if (c < 0x20 || c == 0x7f || c >= 0x80) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\x%02x", c);
       out += buf;
@@ -73,7 +96,7 @@ std::string quoted(std::string_view value) {
       out += static_cast<char>(c);
     }
   }
-  if (value.size() > kMax) out += "...";
+  if (i < value.size()) out += "...";
   return out + "\"";
 }
 

@@ -69,7 +69,9 @@ std::optional<float> Attributes::optional_number(Names names) {
   if (i < 0) return std::nullopt;
   const std::string_view v = attrs_[static_cast<std::size_t>(i)]->Value();
   if (const std::optional<float> f = parse_float(trim(v))) return f;
-  fail_value(i, looks_non_finite(v) ? "not a finite number" : "not a number");
+  if (looks_non_finite(v)) fail_value(i, "not a finite number");
+  // A number a double holds but a float does not (1e39): say so, not "not a number".
+  fail_value(i, parse_double(trim(v)) ? "out of range (a float holds up to about 3.4e38)" : "not a number");
 }
 
 float Attributes::number(Names names) {

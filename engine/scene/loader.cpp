@@ -119,6 +119,10 @@ Scene parse_scene(const std::string& text, const std::string& path, const LoadOp
   Scene scene;
   scene.file = path;
   LoadContext ctx{path, Dialect::kWorld, &scene.warnings};
+  if (text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF')))
+    throw UserError(SourcePos{path, 0}, "the file is UTF-16 text; save it as UTF-8 (or plain ASCII)");
+  if (text.find('\0') != std::string::npos)
+    throw UserError(SourcePos{path, 0}, "the file holds NUL bytes: not a text scene file (UTF-16 or binary?)");
 
   const RepairedXml repaired = repair_xml(text);
   for (const XmlRepair& r : repaired.repairs) ctx.warn(r.line, r.what);
