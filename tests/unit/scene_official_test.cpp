@@ -46,6 +46,9 @@ struct Expected {
   bool has_color;  // of every model
 };
 
+// Names the case in test output (instead of gtest's dump of the struct's bytes).
+void PrintTo(const Expected& e, std::ostream* os) { *os << e.scene; }
+
 class OfficialScene : public ::testing::TestWithParam<Expected> {};
 
 TEST_P(OfficialScene, loads_with_the_counts_its_file_implies) {
