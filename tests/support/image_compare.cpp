@@ -151,13 +151,14 @@ DrawingArea staff_drawing_area(const Image& window) {
     for (int x = window.width / 4; x < 3 * window.width / 4; ++x) sum += luminance(x, y);
     if (sum / (window.width / 2) > 200) area.y = y + 1;
   }
-  // A grey 1-pixel frame on the left, where the screenshot kept it.
-  bool frame = true;
-  for (int y = area.y; y < std::min(window.height, area.y + 400); y += 37) {
+  // A grey 1-pixel frame on the left, where the screenshot kept it (most of column 0 is grey; a
+  // line drawn across it may brighten a few pixels).
+  int samples = 0, grey = 0;
+  for (int y = area.y; y < std::min(window.height, area.y + 500); y += 7, ++samples) {
     const int l = luminance(0, y);
-    frame = frame && l >= 30 && l <= 90;
+    grey += l >= 30 && l <= 90;
   }
-  area.x = frame ? 1 : 0;
+  area.x = samples > 0 && grey * 10 >= samples * 8 ? 1 : 0;
   return area;
 }
 
