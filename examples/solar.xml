@@ -2,8 +2,8 @@
 <world>
     <window width="1024" height="768" />
     <camera>
-        <position x="0" y="36" z="58" />
-        <lookAt x="0" y="0" z="0" />
+        <position x="0" y="18" z="44" />
+        <lookAt x="0" y="-1" z="0" />
         <up x="0" y="1" z="0" />
         <projection fov="60" near="0.5" far="1000" />
     </camera>
