@@ -1,6 +1,9 @@
 #include "render/gpu_mesh.hpp"
 
 #include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace cg::render {
 
@@ -9,6 +12,11 @@ const void* offset(std::size_t bytes) { return reinterpret_cast<const void*>(byt
 }  // namespace
 
 GpuMesh::GpuMesh(const Mesh& mesh) : attributes_(mesh.attributes) {
+  // One draw call counts in GLsizei and sizes buffers in GLsizeiptr: refuse what they cannot say.
+  const std::size_t count = mesh.indexed() ? mesh.indices.size() : mesh.vertices.size();
+  if (count > static_cast<std::size_t>(std::numeric_limits<GLsizei>::max()))
+    throw std::runtime_error("a mesh of " + std::to_string(count / 3) +
+                             " triangles is more than one OpenGL draw call can address");
   glGenBuffers(1, &vertex_buffer_);
   glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)),

@@ -1,5 +1,7 @@
 // The real generator executable: the staff's commands, the output forms, and what a user sees on
 // bad input (message, exit status, and no file left behind).
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -269,3 +271,18 @@ TEST(GeneratorCli, successful_run_leaves_only_its_output) {
 }
 
 }  // namespace
+
+// Progress goes to stderr only when it is a terminal: run under script(1), which gives the
+// generator a pseudo-terminal, and without one.
+TEST(GeneratorCli, long_runs_show_progress_on_a_terminal_only) {
+  if (access("/usr/bin/script", X_OK) != 0) GTEST_SKIP() << "script(1) is not installed";
+  const std::string dir = cg::test::scratch_dir("cli_progress");
+  const std::string command = std::string("'") + CG_GENERATOR_EXE + "' --indexed sphere 1 800 800 big.3d";
+  const auto tty = cg::test::run_process({"/usr/bin/script", "-qec", command, "/dev/null"}, dir);
+  ASSERT_EQ(tty.exit_code, 0) << tty.out << tty.err;
+  EXPECT_NE(tty.out.find("generator: building"), std::string::npos) << tty.out;
+  EXPECT_NE(tty.out.find("generator: writing big.3d.indexed"), std::string::npos) << tty.out;
+  const auto plain = generator({"--indexed", "sphere", "1", "800", "800", "big.3d"}, dir);
+  ASSERT_EQ(plain.exit_code, 0);
+  EXPECT_EQ(plain.err, "") << "no progress when stderr is not a terminal";
+}
