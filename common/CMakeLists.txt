@@ -4,7 +4,9 @@ add_library(cg_common STATIC
   src/text.cpp
   src/output_file.cpp
   src/float_text.cpp
-  src/model_io.cpp
+  src/model_write.cpp
+  src/model_read.cpp
+  src/obj_read.cpp
   src/patch.cpp
   src/catmull_rom.cpp
   src/image.cpp

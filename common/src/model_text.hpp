@@ -1,0 +1,120 @@
+#pragma once
+// Internal to cg_common's model readers: line splitting shared by the .3d and OBJ parsers.
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cg/error.hpp"
+#include "cg/mesh.hpp"
+#include "cg/text.hpp"
+
+namespace cg::model_text {
+
+inline constexpr std::string_view kMagic = "#cg3d";
+inline constexpr int kFormatVersion = 1;
+
+// Splits text into lines, tracking the line number. Reads either text already in memory or a file
+// in blocks (so reading a model never holds its whole text: peak memory stays near the mesh's).
+// A line returned by next() stays valid until the following call.
+class LineReader {
+ public:
+  LineReader(std::string_view text, const std::string& name) : name_(name) {
+    data_ = text.data();
+    size_ = text.size();
+  }
+  LineReader(std::FILE* file, const std::string& name) : name_(name), file_(file) { refill(); }
+
+  // Next line that is not blank; false at end of text.
+  bool next(std::string_view& line) {
+    while (take_line(line)) {
+      ++line_;
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      if (!trim(line).empty()) return true;
+    }
+    return false;
+  }
+  // Skips a UTF-8 byte-order mark at the very start.
+  void skip_bom() {
+    if (size_ - pos_ >= 3 && std::memcmp(data_ + pos_, "\xEF\xBB\xBF", 3) == 0) pos_ += 3;
+  }
+  int line() const { return line_; }
+  SourcePos here() const { return SourcePos{name_, line_}; }
+  [[noreturn]] void fail(const std::string& what) const { throw UserError(here(), what); }
+
+ private:
+  static constexpr std::size_t kBlock = std::size_t{1} << 20;
+
+  bool take_line(std::string_view& line) {
+    for (;;) {
+      const char* begin = data_ + pos_;
+      const std::size_t available = size_ - pos_;
+      if (const void* nl = std::memchr(begin, '\n', available)) {
+        const auto length = static_cast<std::size_t>(static_cast<const char*>(nl) - begin);
+        line = std::string_view(begin, length);
+        pos_ += length + 1;
+        return true;
+      }
+      if (!refill()) {
+        if (size_ == pos_) return false;
+        line = std::string_view(data_ + pos_, size_ - pos_);  // last line, no newline
+        pos_ = size_;
+        return true;
+      }
+    }
+  }
+
+  // Streaming only: keeps the unread rest, reads the next block after it. False at end of file.
+  bool refill() {
+    if (!file_) return false;
+    const std::size_t rest = size_ - pos_;
+    if (pos_ > 0 && rest > 0) std::memmove(buffer_.data(), buffer_.data() + pos_, rest);
+    pos_ = 0;
+    size_ = rest;
+    if (buffer_.size() < rest + kBlock) buffer_.resize(rest + kBlock);
+    const std::size_t got = std::fread(buffer_.data() + rest, 1, kBlock, file_);
+    if (std::memchr(buffer_.data() + rest, '\0', got))
+      throw UserError(SourcePos{name_, 0}, "not a text model file (contains NUL bytes)");
+    size_ += got;
+    data_ = buffer_.data();
+    if (got == 0 && std::ferror(file_)) throw UserError(SourcePos{name_, 0}, "cannot read (is it a folder?)");
+    return got > 0;
+  }
+
+  const std::string& name_;
+  std::FILE* file_ = nullptr;
+  std::vector<char> buffer_;
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+  std::size_t pos_ = 0;
+  int line_ = 0;
+};
+
+// Fields separated by spaces, tabs or commas.
+inline int split_fields(std::string_view line, std::string_view* fields, int max_fields) {
+  int n = 0;
+  std::size_t i = 0;
+  auto sep = [](char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r'; };
+  while (i < line.size()) {
+    while (i < line.size() && sep(line[i])) ++i;
+    if (i >= line.size()) break;
+    std::size_t j = i;
+    while (j < line.size() && !sep(line[j])) ++j;
+    if (n == max_fields) return max_fields + 1;
+    fields[n++] = line.substr(i, j - i);
+    i = j;
+  }
+  return n;
+}
+
+inline float field_float(const LineReader& r, std::string_view s) {
+  auto v = parse_float(s);
+  if (!v) r.fail("expected a finite number, got " + quoted(s));
+  return *v;
+}
+
+// Parses a Wavefront OBJ whose first non-blank line is `first` (obj_read.cpp).
+Mesh parse_obj(LineReader& r, std::string_view first);
+
+}  // namespace cg::model_text
