@@ -12,6 +12,7 @@ add_library(cg_engine_core STATIC
   scene/transforms.cpp
   scene/models.cpp
   anim/evaluate.cpp
+  view/heading.cpp
   view/orbit_camera.cpp
   view/fly_camera.cpp
   view/viewer.cpp

@@ -1,30 +1,22 @@
 #include "view/fly_camera.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace cg::view {
 
 void FlyCamera::reset(const scene::Camera& camera) {
   base_ = camera;
   position_ = camera.position;
-  glm::vec3 d = camera.look_at - camera.position;
-  const float len = glm::length(d);
-  d = len > 0.0f ? d / len : glm::vec3(0.0f, 0.0f, -1.0f);
-  yaw_ = glm::degrees(std::atan2(d.x, d.z));
-  pitch_ = std::clamp(glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f))), -89.0f, 89.0f);
-  speed_ = std::max(len, 1e-3f) * 0.5f;
+  const glm::vec3 d = camera.look_at - camera.position;
+  heading_ = glm::length(d) > 0.0f ? heading_of(d) : Heading{180.0f, 0.0f};  // default: along -Z
+  speed_ = std::max(glm::length(d), 1e-3f) * 0.5f;
 }
 
 void FlyCamera::turn(float yaw_degrees, float pitch_degrees) {
-  yaw_ = std::fmod(yaw_ + yaw_degrees, 360.0f);
-  pitch_ = std::clamp(pitch_ + pitch_degrees, -89.0f, 89.0f);
+  heading_ = turned(heading_, yaw_degrees, pitch_degrees);
 }
 
-glm::vec3 FlyCamera::forward() const {
-  const float yaw = glm::radians(yaw_), pitch = glm::radians(pitch_);
-  return {std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)};
-}
+glm::vec3 FlyCamera::forward() const { return direction_of(heading_); }
 
 void FlyCamera::move(float forward_amount, float right_amount, float up_amount, double seconds) {
   const glm::vec3 f = forward();

@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/scene.hpp"
+#include "view/heading.hpp"
 
 namespace cg::view {
 
@@ -24,7 +25,7 @@ class FlyCamera {
  private:
   scene::Camera base_;
   glm::vec3 position_{0.0f};
-  float yaw_ = 0.0f, pitch_ = 0.0f;
+  Heading heading_;  // where the camera looks
   float speed_ = 1.0f;  // units per second
 };
 

@@ -2,6 +2,7 @@
 // The explorer camera: it circles a target point at a distance, turned by yaw (about world Y)
 // and pitch (kept inside (-89°, 89°) so the view never flips).
 #include "scene/scene.hpp"
+#include "view/heading.hpp"
 
 namespace cg::view {
 
@@ -14,12 +15,13 @@ class OrbitCamera {
   void zoom(float factor);
   scene::Camera camera() const;
   float distance() const { return distance_; }
-  float pitch() const { return pitch_; }
-  float yaw() const { return yaw_; }
+  float pitch() const { return heading_.pitch; }
+  float yaw() const { return heading_.yaw; }
 
  private:
   scene::Camera base_;
-  float yaw_ = 0.0f, pitch_ = 0.0f, distance_ = 1.0f;
+  Heading heading_;  // from the look-at point towards the eye
+  float distance_ = 1.0f;
 };
 
 }  // namespace cg::view

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "cg/error.hpp"
+#include "view/heading.hpp"
 #include "view/input_script.hpp"
 #include "view/viewer.hpp"
 
@@ -188,6 +189,23 @@ TEST(InputScript, errors_name_the_line) {
     EXPECT_EQ(e.where().line, 3);
     EXPECT_NE(std::string(e.what()).find("unknown script command \"jump\""), std::string::npos);
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Heading, direction_and_heading_are_inverse_and_pitch_never_passes_the_pole) {
+  for (float yaw : {-170.0f, -45.0f, 0.0f, 30.0f, 135.0f})
+    for (float pitch : {-80.0f, -10.0f, 0.0f, 45.0f, 88.0f}) {
+      const auto h = cg::view::heading_of(cg::view::direction_of({yaw, pitch}));
+      EXPECT_NEAR(h.yaw, yaw, 1e-3f);
+      EXPECT_NEAR(h.pitch, pitch, 1e-3f);
+    }
+  EXPECT_NEAR(cg::view::heading_of({0, 0, 1}).yaw, 0.0f, 1e-6f);
+  EXPECT_NEAR(cg::view::heading_of({1, 0, 0}).yaw, 90.0f, 1e-4f);
+  EXPECT_FLOAT_EQ(cg::view::turned({0, 80}, 0, 30).pitch, cg::view::kMaxPitch);
+  EXPECT_FLOAT_EQ(cg::view::heading_of({0, 1, 0}).pitch, cg::view::kMaxPitch);
 }
 
 }  // namespace
