@@ -13,10 +13,15 @@ CurveSample catmull_rom_loop(std::span<const glm::vec3> points, double lap_fract
   if (segment >= n) segment = 0, scaled = 0.0;
   const float t = static_cast<float>(scaled - static_cast<double>(segment));
 
-  const glm::vec3& p0 = points[(segment + n - 1) % n];
+  // The neighbours around the loop, wrapped without integer division (this runs per model per
+  // frame).
+  const std::size_t i0 = segment == 0 ? n - 1 : segment - 1;
+  const std::size_t i2 = segment + 1 == n ? 0 : segment + 1;
+  const std::size_t i3 = i2 + 1 == n ? 0 : i2 + 1;
+  const glm::vec3& p0 = points[i0];
   const glm::vec3& p1 = points[segment];
-  const glm::vec3& p2 = points[(segment + 1) % n];
-  const glm::vec3& p3 = points[(segment + 2) % n];
+  const glm::vec3& p2 = points[i2];
+  const glm::vec3& p3 = points[i3];
 
   // Matrix form with tension 1/2: P(t) = [t³ t² t 1] · M · [p0 p1 p2 p3]ᵀ, where
   //   M = [ -0.5  1.5 -1.5  0.5 ]

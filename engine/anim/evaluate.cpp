@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "cg/catmull_rom.hpp"
@@ -89,16 +93,54 @@ Animator::Animator(const scene::Scene& scene) : scene_(scene), steps_(scene.grou
 
 namespace {
 
+// Column arithmetic for the products below: four floats at a time where SSE2 is there (every
+// x86-64), plain glm otherwise; the results are the same to rounding.
+#if defined(__SSE2__)
+inline __m128 load(const glm::vec4& v) { return _mm_loadu_ps(&v.x); }
+inline void store(glm::vec4& v, __m128 x) { _mm_storeu_ps(&v.x, x); }
+// a * x + b * y + c * z, for columns a, b, c.
+inline __m128 combine(__m128 a, __m128 b, __m128 c, float x, float y, float z) {
+  return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a, _mm_set1_ps(x)), _mm_mul_ps(b, _mm_set1_ps(y))),
+                    _mm_mul_ps(c, _mm_set1_ps(z)));
+}
+#endif
+
 // m * [R 0; 0 1] without the full 4x4 product (the last column of m is untouched).
 void multiply_rotation(glm::mat4& m, const glm::mat3& r) {
+#if defined(__SSE2__)
+  const __m128 c0 = load(m[0]), c1 = load(m[1]), c2 = load(m[2]);
+  store(m[0], combine(c0, c1, c2, r[0][0], r[0][1], r[0][2]));
+  store(m[1], combine(c0, c1, c2, r[1][0], r[1][1], r[1][2]));
+  store(m[2], combine(c0, c1, c2, r[2][0], r[2][1], r[2][2]));
+#else
   const glm::vec4 c0 = m[0], c1 = m[1], c2 = m[2];
   m[0] = c0 * r[0][0] + c1 * r[0][1] + c2 * r[0][2];
   m[1] = c0 * r[1][0] + c1 * r[1][1] + c2 * r[1][2];
   m[2] = c0 * r[2][0] + c1 * r[2][1] + c2 * r[2][2];
+#endif
 }
 
 // m * translate(p).
-void multiply_translation(glm::mat4& m, const glm::vec3& p) { m[3] += m[0] * p.x + m[1] * p.y + m[2] * p.z; }
+void multiply_translation(glm::mat4& m, const glm::vec3& p) {
+#if defined(__SSE2__)
+  store(m[3], _mm_add_ps(combine(load(m[0]), load(m[1]), load(m[2]), p.x, p.y, p.z), load(m[3])));
+#else
+  m[3] += m[0] * p.x + m[1] * p.y + m[2] * p.z;
+#endif
+}
+
+// m * a, both affine (last row 0 0 0 1, as every transform here is).
+void multiply_affine(glm::mat4& m, const glm::mat4& a) {
+#if defined(__SSE2__)
+  const __m128 c0 = load(m[0]), c1 = load(m[1]), c2 = load(m[2]), c3 = load(m[3]);
+  store(m[0], combine(c0, c1, c2, a[0][0], a[0][1], a[0][2]));
+  store(m[1], combine(c0, c1, c2, a[1][0], a[1][1], a[1][2]));
+  store(m[2], combine(c0, c1, c2, a[2][0], a[2][1], a[2][2]));
+  store(m[3], _mm_add_ps(combine(c0, c1, c2, a[3][0], a[3][1], a[3][2]), c3));
+#else
+  m = m * a;
+#endif
+}
 
 // The rotation by `radians` about `unit_axis` (right-handed, as glRotate), by Rodrigues' formula.
 glm::mat3 axis_rotation(float radians, const glm::vec3& a) {
@@ -119,7 +161,7 @@ void Animator::evaluate(double t, Frame& out) {
     glm::mat4 m = group.parent >= 0 ? group_world_[static_cast<std::size_t>(group.parent)] : glm::mat4(1.0f);
     for (const Step& step : steps_[g]) {
       if (!step.timed) {
-        m = m * step.fixed;
+        multiply_affine(m, step.fixed);
         continue;
       }
       // The same matrices as transform_matrix(), multiplied in without full 4x4 products.
