@@ -16,7 +16,7 @@ fi
 frames=${DEMO_FRAMES:-100}
 out=${DEMO_OUTPUT:-$root/out/demo}
 mkdir -p "$out"
-echo "run-demo: no display here; rendering $frames frames (4 s of the scene) headlessly"
+echo "run-demo: no display here; rendering $frames frames ($(awk "BEGIN { print $frames / 25 }") s of the scene) headlessly"
 "$build/engine/engine" "$scene" --headless --frames "$frames" --fps 25 --time 0 \
   --curves --output "$out/solar.png" "$@"
 echo "run-demo: frames are in $out (solar_0000.png ... solar_$(printf %04d $((frames - 1))).png)"
