@@ -59,50 +59,41 @@ AssetResolver::Found AssetResolver::find(const std::string& name, bool model, co
                              " not found; looked for " + list);
 }
 
-std::size_t AssetResolver::mesh(const std::string& name, const SourcePos& where) {
-  if (const auto it = mesh_names_.find(name); it != mesh_names_.end()) return it->second;
-  const Found found = find(name, true, where);
-  if (const auto it = meshes_.find(found.canonical); it != meshes_.end()) {
-    mesh_names_.emplace(name, it->second);
+template <typename Asset, typename Read>
+std::size_t AssetResolver::resolve(const std::string& name, const SourcePos& where, bool model, Cache& cache,
+                                   std::vector<Asset>& assets, Read read) {
+  if (const auto it = cache.by_name.find(name); it != cache.by_name.end()) return it->second;
+  const Found found = find(name, model, where);
+  if (const auto it = cache.by_canonical.find(found.canonical); it != cache.by_canonical.end()) {
+    cache.by_name.emplace(name, it->second);
     return it->second;
   }
-  MeshAsset asset;
+  Asset asset;
   asset.path = found.path;
   if (options_.read_assets) {
     try {
-      asset.mesh = read_model_file(found.path);
+      read(asset);
     } catch (const UserError& e) {
-      throw UserError(where, "model " + cg::quoted(name) + ": " + e.what());
+      throw UserError(where, std::string(model ? "model " : "texture ") + cg::quoted(name) + ": " + e.what());
     }
-    asset.bounds = bounds_of(asset.mesh);
   }
-  scene_.meshes.push_back(std::move(asset));
-  meshes_.emplace(found.canonical, scene_.meshes.size() - 1);
-  mesh_names_.emplace(name, scene_.meshes.size() - 1);
-  return scene_.meshes.size() - 1;
+  assets.push_back(std::move(asset));
+  const std::size_t index = assets.size() - 1;
+  cache.by_canonical.emplace(found.canonical, index);
+  cache.by_name.emplace(name, index);
+  return index;
+}
+
+std::size_t AssetResolver::mesh(const std::string& name, const SourcePos& where) {
+  return resolve(name, where, true, meshes_, scene_.meshes, [](MeshAsset& asset) {
+    asset.mesh = read_model_file(asset.path);
+    asset.bounds = bounds_of(asset.mesh);
+  });
 }
 
 int AssetResolver::texture(const std::string& name, const SourcePos& where) {
-  if (const auto it = texture_names_.find(name); it != texture_names_.end()) return it->second;
-  const Found found = find(name, false, where);
-  if (const auto it = textures_.find(found.canonical); it != textures_.end()) {
-    texture_names_.emplace(name, it->second);
-    return it->second;
-  }
-  TextureAsset asset;
-  asset.path = found.path;
-  if (options_.read_assets) {
-    try {
-      asset.image = read_image(found.path);
-    } catch (const UserError& e) {
-      throw UserError(where, "texture " + cg::quoted(name) + ": " + e.what());
-    }
-  }
-  scene_.textures.push_back(std::move(asset));
-  const int index = static_cast<int>(scene_.textures.size() - 1);
-  textures_.emplace(found.canonical, index);
-  texture_names_.emplace(name, index);
-  return index;
+  return static_cast<int>(resolve(name, where, false, textures_, scene_.textures,
+                                  [](TextureAsset& asset) { asset.image = read_image(asset.path); }));
 }
 
 }  // namespace cg::scene

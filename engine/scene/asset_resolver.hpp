@@ -32,18 +32,25 @@ class AssetResolver {
     std::string path;       // as it will be opened
     std::string canonical;  // the dedupe key
   };
+  // Indices of assets already resolved: by canonical path, and by name as written (a name
+  // resolves the same way throughout one load, so it is looked up on disk once: a scene of
+  // 10 000 models naming one file stats it once).
+  struct Cache {
+    std::unordered_map<std::string, std::size_t> by_canonical;
+    std::unordered_map<std::string, std::size_t> by_name;
+  };
   Found find(const std::string& name, bool model, const SourcePos& where) const;
   std::vector<std::string> candidates(const std::string& name, bool model) const;
+  // The index in `assets` of `name`, appending it (filled by `read`) the first time.
+  template <typename Asset, typename Read>
+  std::size_t resolve(const std::string& name, const SourcePos& where, bool model, Cache& cache,
+                      std::vector<Asset>& assets, Read read);
 
   std::string scene_dir_;
   LoadOptions options_;
   Scene& scene_;
-  std::unordered_map<std::string, std::size_t> meshes_;  // by canonical path
-  std::unordered_map<std::string, int> textures_;
-  // By name as written: a name resolves the same way throughout one load, so it is looked up
-  // on disk once (a scene of 10 000 models naming one file stats it once).
-  std::unordered_map<std::string, std::size_t> mesh_names_;
-  std::unordered_map<std::string, int> texture_names_;
+  Cache meshes_;
+  Cache textures_;
 };
 
 }  // namespace cg::scene
