@@ -22,16 +22,16 @@ Image HeadlessRenderer::render(double t, const render::RenderOptions& options) {
 Image HeadlessRenderer::render(double t, const render::RenderOptions& options,
                                const scene::Camera& camera) {
   animator_.evaluate(t, frame_);
-  renderer_->draw(frame_, render::view_from_camera(camera, context_->width(), context_->height()),
-                  options);
+  stats_ = renderer_->draw(frame_, render::view_from_camera(camera, context_->width(), context_->height()),
+                           options);
   return render::read_framebuffer(context_->width(), context_->height());
 }
 
 void HeadlessRenderer::draw_only(double t, const render::RenderOptions& options) {
   animator_.evaluate(t, frame_);
-  renderer_->draw(frame_,
-                  render::view_from_camera(scene_.camera, context_->width(), context_->height()),
-                  options);
+  stats_ = renderer_->draw(frame_,
+                           render::view_from_camera(scene_.camera, context_->width(), context_->height()),
+                           options);
   glFinish();
 }
 

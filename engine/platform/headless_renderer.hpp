@@ -25,6 +25,8 @@ class HeadlessRenderer {
   // Draws without reading back (for timing the drawing alone); glFinish()es.
   void draw_only(double t, const render::RenderOptions& options);
 
+  // What the last render or draw_only drew.
+  const render::FrameStats& last_stats() const { return stats_; }
   const render::Renderer& renderer() const { return *renderer_; }
   const HeadlessContext& context() const { return *context_; }
 
@@ -34,6 +36,7 @@ class HeadlessRenderer {
   std::unique_ptr<render::Renderer> renderer_;
   anim::Animator animator_;
   anim::Frame frame_;
+  render::FrameStats stats_;
 };
 
 }  // namespace cg::platform

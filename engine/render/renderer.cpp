@@ -30,7 +30,8 @@ Renderer::Renderer(const scene::Scene& scene) : scene_(scene) {
                         " lights are used (the fixed-function pipeline's limit)");
 }
 
-void Renderer::draw(const anim::Frame& frame, const ViewSetup& view, const RenderOptions& options) {
+FrameStats Renderer::draw(const anim::Frame& frame, const ViewSetup& view,
+                          const RenderOptions& options) {
   glViewport(0, 0, view.width, view.height);
   glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -53,7 +54,7 @@ void Renderer::draw(const anim::Frame& frame, const ViewSetup& view, const Rende
   glDisable(GL_TEXTURE_2D);
   if (options.axes) draw_axes();
   if (options.curves) draw_paths(frame, view.view);
-  draw_models(frame, view.view, options, lit);
+  return draw_models(frame, view.view, options, lit);
 }
 
 void Renderer::set_up_lights(bool lit) {
@@ -116,8 +117,9 @@ void Renderer::draw_paths(const anim::Frame& frame, const glm::mat4& view) {
   glLoadMatrixf(glm::value_ptr(view));
 }
 
-void Renderer::draw_models(const anim::Frame& frame, const glm::mat4& view,
-                           const RenderOptions& options, bool lit) {
+FrameStats Renderer::draw_models(const anim::Frame& frame, const glm::mat4& view,
+                                 const RenderOptions& options, bool lit) {
+  FrameStats stats;
   if (lit) glEnable(GL_LIGHTING);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   // State changes are the per-model cost: set material, colour and texture only when they differ
@@ -157,6 +159,8 @@ void Renderer::draw_models(const anim::Frame& frame, const glm::mat4& view,
     const GpuMesh& mesh = meshes_[item.mesh];
     if (&mesh != bound) mesh.bind(), bound = &mesh;
     mesh.draw();
+    ++stats.models_drawn, ++stats.draw_calls;
+    stats.triangles += mesh.triangle_count();
   }
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
@@ -165,6 +169,7 @@ void Renderer::draw_models(const anim::Frame& frame, const glm::mat4& view,
   glDisableClientState(GL_TEXTURE_COORD_ARRAY);
   glDisable(GL_TEXTURE_2D);
   glDisable(GL_LIGHTING);
+  return stats;
 }
 
 }  // namespace cg::render

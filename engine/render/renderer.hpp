@@ -12,6 +12,7 @@
 
 #include "anim/evaluate.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/frame_stats.hpp"
 #include "render/gpu_texture.hpp"
 #include "render/options.hpp"
 #include "render/view_setup.hpp"
@@ -23,8 +24,8 @@ class Renderer {
  public:
   explicit Renderer(const scene::Scene& scene);
 
-  // Clears the viewport and draws `frame` (the scene evaluated at some t).
-  void draw(const anim::Frame& frame, const ViewSetup& view, const RenderOptions& options);
+  // Clears the viewport and draws `frame` (the scene evaluated at some t); says what it drew.
+  FrameStats draw(const anim::Frame& frame, const ViewSetup& view, const RenderOptions& options);
 
   // Things the renderer had to drop (e.g. lights beyond what GL offers), once each.
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -35,8 +36,8 @@ class Renderer {
   void set_up_lights(bool lit);
   void draw_axes() const;
   void draw_paths(const anim::Frame& frame, const glm::mat4& view);
-  void draw_models(const anim::Frame& frame, const glm::mat4& view, const RenderOptions& options,
-                   bool lit);
+  FrameStats draw_models(const anim::Frame& frame, const glm::mat4& view,
+                         const RenderOptions& options, bool lit);
 
   const scene::Scene& scene_;
   std::vector<GpuMesh> meshes_;

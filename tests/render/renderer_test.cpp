@@ -44,6 +44,22 @@ TEST(Renderer, uploads_each_distinct_file_once_however_many_models_use_it) {
   fs::remove_all(dir);
 }
 
+TEST(Renderer, counts_the_models_draw_calls_and_triangles_of_each_frame) {
+  const std::string dir = cg::test::scratch_dir("renderer_stats");
+  cg::write_model_file(dir + "/s.3d", cg::primitives::sphere(1, 8, 8), cg::ModelFormat::kTriangles);
+  cg::write_model_file(dir + "/b.3d", cg::primitives::box(1, 1), cg::ModelFormat::kIndexed);
+  const auto scene = cg::scene::load_scene(write_scene(
+      dir, "<models><model file=\"s.3d\"/><model file=\"s.3d\"/><model file=\"b.3d\"/></models>"));
+  cg::platform::HeadlessRenderer renderer(scene, 64, 64);
+  renderer.render(0, {});
+  const cg::render::FrameStats& stats = renderer.last_stats();
+  EXPECT_EQ(stats.models_drawn, 3u);
+  EXPECT_EQ(stats.draw_calls, 3u);
+  EXPECT_EQ(stats.models_culled, 0u);
+  EXPECT_EQ(stats.triangles, 2 * cg::primitives::sphere(1, 8, 8).triangle_count() + 12u);
+  fs::remove_all(dir);
+}
+
 TEST(Renderer, draws_triangle_lists_indexed_meshes_and_obj_files_alike) {
   const std::string dir = cg::test::scratch_dir("renderer_forms");
   const cg::Mesh sphere = cg::primitives::sphere(1, 12, 8);
