@@ -17,6 +17,11 @@ add_library(cg_engine_core STATIC
   view/fly_camera.cpp
   view/viewer.cpp
   view/input_script.cpp
+  view/selection.cpp
+  view/live_reload.cpp
+  view/frame_times.cpp
+  view/scene_outline.cpp
+  view/script_player.cpp
 )
 target_include_directories(cg_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2)
@@ -34,6 +39,8 @@ add_library(cg_render STATIC
   render/gpu_texture.cpp
   render/renderer.cpp
   render/readback.cpp
+  render/picking.cpp
+  render/highlight.cpp
 )
 target_link_libraries(cg_render PUBLIC cg_engine_core)
 
@@ -47,7 +54,15 @@ target_link_libraries(cg_headless_egl PUBLIC cg_render OpenGL::EGL OpenGL::GL ${
 add_library(cg_headless_osmesa STATIC platform/osmesa_context.cpp platform/headless_renderer.cpp)
 target_link_libraries(cg_headless_osmesa PUBLIC cg_render ${OSMESA_LIBRARY})
 
+# Watching the scene's files for live reload (POSIX, no GL; unit-tested).
+add_library(cg_file_watcher STATIC platform/file_watcher.cpp)
+target_include_directories(cg_file_watcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The ImGui panel (ui/): Dear ImGui and its GLUT + OpenGL2 backends.
+add_subdirectory(ui)
+
 find_package(X11 REQUIRED)
 add_executable(engine main.cpp cli_options.cpp headless_main.cpp platform/glut_window.cpp
-  platform/display_check.cpp)
+  platform/display_check.cpp platform/live_scene.cpp)
 target_link_libraries(engine PRIVATE cg_headless_egl GLUT::GLUT GLEW::GLEW OpenGL::GL X11::X11)
+target_link_libraries(engine PRIVATE cg_ui cg_file_watcher)

@@ -58,6 +58,7 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
     else if (a == "--no-textures") o.render.textures = false;
     else if (a == "--no-cull") o.render.cull_back_faces = false;
     else if (a == "--script") o.script = value();
+    else if (a == "--no-ui") o.ui = false;
     else if (a.size() > 1 && a[0] == '-') throw ArgumentError("unknown option " + a);
     else if (o.scene_file.empty()) o.scene_file = a;
     else throw ArgumentError("only one scene file, got " + quoted(o.scene_file) + " and " + quoted(a));
@@ -96,6 +97,7 @@ std::string engine_usage() {
          "  --no-textures     ignore the scene's textures\n"
          "  --no-cull         draw back faces too\n"
          "  --script FILE     window: replay the input script FILE (see docs/engine.md)\n"
+         "  --no-ui           window: start without the panel (u shows it)\n"
          "  --help, --version\n";
 }
 

@@ -4,6 +4,7 @@
 //   engine SCENE.xml --headless --output out.png      one frame offscreen
 //     [--time T] [--size WxH] [--frames N --fps F] [--wireframe] [--axes] [--curves]
 //     [--no-lighting] [--no-textures] [--no-cull]
+//   engine SCENE.xml [--no-ui] [--script FILE]        the window without its panel / scripted
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ struct EngineOptions {
 
   // Window only: replay this input script (docs/engine.md) instead of waiting for a person.
   std::string script;
+  // Window only: start with the ImGui panel shown (--no-ui: hidden; 'u' flips it). Headless
+  // frames never show it.
+  bool ui = true;
 };
 
 class ArgumentError : public std::runtime_error {

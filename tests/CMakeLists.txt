@@ -18,6 +18,7 @@ target_compile_definitions(cg_test_support PRIVATE
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(unit_tests ${unit_sources})
 target_link_libraries(unit_tests PRIVATE cg_primitives cg_engine_core cg_test_support GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE cg_file_watcher)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Command-line tests run the real executables: every tests/cli/*_test.cpp.

@@ -1,5 +1,6 @@
-// The interactive window: GLUT (freeglut) turns what the user does into view::InputEvents for the
-// Viewer and redraws with the same Renderer as the headless path. GLEW checks the context offers
+// The interactive window: GLUT (freeglut) turns what the user does into view::InputEvents, which
+// go to the ImGui panel first and, unless it keeps them, to the Viewer; each frame redraws with
+// the same Renderer as the headless path, then the panel over it. GLEW checks the context offers
 // what the renderer needs. This file holds no scene logic.
 #include <GL/glew.h>
 // GLEW first: it must come before any other GL header.
@@ -16,10 +17,19 @@
 #include "cg/text.hpp"
 #include "headless_main.hpp"
 #include "platform/dri_pin.hpp"
+#include "platform/live_scene.hpp"
+#include "render/highlight.hpp"
+#include "render/picking.hpp"
 #include "render/readback.hpp"
 #include "render/renderer.hpp"
 #include "render/view_setup.hpp"
+#include "ui/imgui_layer.hpp"
+#include "ui/panel.hpp"
+#include "view/frame_times.hpp"
 #include "view/input_script.hpp"
+#include "view/scene_outline.hpp"
+#include "view/script_player.hpp"
+#include "view/selection.hpp"
 #include "view/viewer.hpp"
 
 namespace cg::engine {
@@ -27,26 +37,28 @@ namespace cg::engine {
 namespace {
 
 struct WindowState {
-  scene::Scene* scene = nullptr;
+  std::unique_ptr<platform::LiveScene> live;
   std::unique_ptr<view::Viewer> viewer;
-  std::unique_ptr<render::Renderer> renderer;
-  std::unique_ptr<anim::Animator> animator;
+  std::unique_ptr<ui::ImGuiLayer> imgui;
+  ui::Panel panel;
   anim::Frame frame;
+  render::FrameStats stats;
+  view::FrameTimes frame_times;
+  double cycle = 0.0;  // of the scene now shown
   std::string title;
-  // Script replay: steps run in order; the clock moves only by their `advance`.
-  std::vector<view::ScriptStep> script;
-  std::size_t next_step = 0;
+  // Script replay: the clock moves only by the script's `advance` steps.
+  std::unique_ptr<view::ScriptPlayer> script;
   bool scripted = false;
   int last_ms = 0;
-  int fps_frames = 0;
-  int fps_since_ms = 0;
-  double fps = 0.0;
+  int title_since_ms = -1000000;
   int screenshot_count = 0;
   int exit_status = 0;
   bool closing = false;
 };
 
 WindowState* g = nullptr;
+
+double seconds_now() { return glutGet(GLUT_ELAPSED_TIME) / 1000.0; }
 
 void save_screenshot(const std::string& path) {
   try {
@@ -61,51 +73,103 @@ void save_screenshot(const std::string& path) {
 void close_window() {
   if (g->closing) return;
   g->closing = true;
-  g->renderer.reset();  // GL objects go while their context still exists
+  g->imgui.reset();  // GL objects go while their context still exists
+  g->live->release_gl();
   glutLeaveMainLoop();
 }
 
-// Runs script steps up to the next one that needs a drawn frame; returns a screenshot path to
-// take after this frame is drawn, if any.
-std::optional<std::string> run_script() {
-  while (g->next_step < g->script.size()) {
-    const view::ScriptStep& s = g->script[g->next_step++];
-    switch (s.kind) {
-      case view::ScriptStep::Kind::kEvent: g->viewer->handle(s.event); break;
-      case view::ScriptStep::Kind::kAdvance: g->viewer->update(s.seconds); return std::nullopt;
-      case view::ScriptStep::Kind::kScreenshot: return s.path;
-      case view::ScriptStep::Kind::kQuit: close_window(); return std::nullopt;
-    }
-  }
-  return std::nullopt;
+// Every input event, the user's or the script's: the panel first, then (unless the panel keeps
+// it) the viewer. Resizes reach both.
+void route(const view::InputEvent& e) {
+  bool kept = false;
+  if (g->imgui && (g->viewer->panel_visible() || e.type == view::InputEvent::Type::kResize))
+    kept = g->imgui->feed(e);
+  if (!kept) g->viewer->handle(e);
 }
 
-void update_title(int now_ms) {
-  ++g->fps_frames;
-  if (now_ms - g->fps_since_ms < 500) return;
-  g->fps = 1000.0 * g->fps_frames / (now_ms - g->fps_since_ms);
-  g->fps_frames = 0;
-  g->fps_since_ms = now_ms;
-  char text[256];
+class ScriptHost : public view::ScriptPlayer::Host {
+ public:
+  void dispatch(const view::InputEvent& event) override { route(event); }
+  void advance(double seconds) override { g->viewer->update(seconds); }
+  std::optional<std::pair<int, int>> panel_control(const std::string& label) const override {
+    if (!g->viewer->panel_visible()) return std::nullopt;
+    return g->panel.control_centre(label);
+  }
+  int reload_attempts() const override { return g->live->reload().attempts(); }
+  bool reload_pending() const override { return g->live->reload().pending(); }
+  double now() const override { return seconds_now(); }
+};
+
+void update_title(int now_ms, bool force) {
+  if (!force && now_ms - g->title_since_ms < 500) return;
+  g->title_since_ms = now_ms;
   const view::SceneClock& c = g->viewer->clock();
-  std::snprintf(text, sizeof text, "%s - %.0f fps - t=%.1f s%s - %s camera", g->title.c_str(), g->fps,
-                c.time(), c.paused() ? " (paused)" : "", view::camera_mode_name(g->viewer->mode()));
-  glutSetWindowTitle(text);
+  char text[256];
+  std::snprintf(text, sizeof text, "%s - %.0f fps - t=%.1f s%s - %s camera", g->title.c_str(),
+                g->frame_times.fps(), c.time(), c.paused() ? " (paused)" : "",
+                view::camera_mode_name(g->viewer->mode()));
+  std::string title = text;
+  const std::string& error = g->live->reload().error();
+  if (!error.empty()) title = g->title + " - RELOAD FAILED: " + error;
+  glutSetWindowTitle(title.c_str());
+}
+
+// The selection under a click, answered by drawing the frame's models as indices.
+void pick(const render::ViewSetup& view, int x, int y) {
+  scene::Scene& scene = g->live->scene();
+  const auto item = render::pick_item(g->live->renderer(), g->frame, view, g->viewer->options(), x, y);
+  const view::Selection s = item ? view::selection_of_item(scene, g->frame, *item) : view::Selection{};
+  g->viewer->select(s, view::describe(scene, s));
 }
 
 void display() {
   if (g->closing) return;
-  std::optional<std::string> screenshot;
   const int now = glutGet(GLUT_ELAPSED_TIME);
-  if (g->scripted) screenshot = run_script();
-  else g->viewer->update((now - g->last_ms) / 1000.0);
+  view::ScriptPlayer::FrameWork work;
+  if (g->scripted) {
+    ScriptHost host;
+    work = g->script->run(host);
+    if (!work.error.empty()) {
+      std::fprintf(stderr, "engine: %s\n", work.error.c_str());
+      g->exit_status = 1;
+      close_window();
+      return;
+    }
+    if (work.quit) {
+      close_window();
+      return;
+    }
+  } else {
+    g->viewer->update((now - g->last_ms) / 1000.0);
+  }
+  if (now > g->last_ms) g->frame_times.add((now - g->last_ms) / 1000.0);
   g->last_ms = now;
-  if (g->closing) return;
 
   view::Viewer& v = *g->viewer;
-  g->animator->evaluate(v.clock().time(), g->frame);
-  g->renderer->draw(g->frame, render::view_from_camera(v.camera(), v.width(), v.height()), v.options());
-  if (screenshot) save_screenshot(*screenshot);
+  const auto reload = g->live->update(now / 1000.0, v);
+  if (reload == platform::LiveScene::Outcome::kReloaded) g->cycle = view::scene_cycle(g->live->scene());
+  if (reload != platform::LiveScene::Outcome::kNothing) update_title(now, true);
+
+  // The panel is laid out first, so what it changes shows in this very frame.
+  const bool panel = g->imgui && v.panel_visible();
+  if (panel) {
+    g->imgui->begin_frame();
+    ui::PanelInput in{v, g->live->scene(), g->stats, g->frame_times, g->live->warnings(),
+                      g->live->reload().error(), g->cycle};
+    g->panel.draw(in);
+  }
+
+  scene::Scene& scene = g->live->scene();
+  g->live->animator().evaluate(v.clock().time(), g->frame);
+  v.track(view::selection_centre(scene, g->frame, v.selection()));
+  const render::ViewSetup view = render::view_from_camera(v.camera(), v.width(), v.height());
+  if (const auto at = v.take_pick_request()) pick(view, at->first, at->second);
+  g->stats = g->live->renderer().draw(g->frame, view, v.options());
+  render::draw_highlight(g->live->renderer(), g->frame, view, v.options(),
+                         view::selected_items(scene, g->frame, v.selection()));
+  if (panel) g->imgui->end_frame();
+
+  if (work.screenshot) save_screenshot(*work.screenshot);
   if (v.take_screenshot_request()) {
     char name[64];
     std::snprintf(name, sizeof name, "screenshot-%03d.png", g->screenshot_count++);
@@ -116,7 +180,7 @@ void display() {
   if (!message.empty()) std::printf("%s\n", message.c_str());
   std::fflush(stdout);
   glutSwapBuffers();
-  update_title(now);
+  update_title(now, false);
   if (v.quit_requested()) close_window();
 }
 
@@ -128,20 +192,26 @@ view::SpecialKey special_of(int key) {
     case GLUT_KEY_RIGHT: return view::SpecialKey::kRight;
     case GLUT_KEY_UP: return view::SpecialKey::kUp;
     case GLUT_KEY_DOWN: return view::SpecialKey::kDown;
+    case GLUT_KEY_PAGE_UP: return view::SpecialKey::kPageUp;
+    case GLUT_KEY_PAGE_DOWN: return view::SpecialKey::kPageDown;
+    case GLUT_KEY_HOME: return view::SpecialKey::kHome;
     case GLUT_KEY_F1: return view::SpecialKey::kF1;
     default: return view::SpecialKey::kNone;
   }
 }
 
+// The user's input; ignored while a script plays.
 void send(const view::InputEvent& e) {
-  if (!g->closing && !g->scripted) g->viewer->handle(e);
+  if (!g->closing && !g->scripted) route(e);
 }
 
 void install_callbacks() {
   glutDisplayFunc(display);
   glutIdleFunc([] { glutPostRedisplay(); });
-  // Resizes always reach the viewer (they come from the window system, not the user's script).
-  glutReshapeFunc([](int w, int h) { g->viewer->handle(view::InputEvent::resize(w, h)); });
+  // Resizes always get through (they come from the window system, not the user's script).
+  glutReshapeFunc([](int w, int h) {
+    if (!g->closing) route(view::InputEvent::resize(w, h));
+  });
   glutKeyboardFunc([](unsigned char k, int, int) { send(view::InputEvent::key_event(lower(k), true)); });
   glutKeyboardUpFunc([](unsigned char k, int, int) { send(view::InputEvent::key_event(lower(k), false)); });
   glutSpecialFunc([](int k, int, int) { send(view::InputEvent::special_event(special_of(k), true)); });
@@ -157,6 +227,7 @@ void install_callbacks() {
     send(view::InputEvent::mouse_button(b, state == GLUT_DOWN, x, y));
   });
   glutMotionFunc([](int x, int y) { send(view::InputEvent::mouse_move(x, y)); });
+  glutPassiveMotionFunc([](int x, int y) { send(view::InputEvent::mouse_move(x, y)); });
   glutCloseFunc(close_window);
 }
 
@@ -167,12 +238,13 @@ std::string base_name(const std::string& path) {
 
 }  // namespace
 
+// Takes the scene over (it is reloaded in place when its files change); `scene` is left empty.
 int run_window(scene::Scene& scene, const EngineOptions& options, int argc, char** argv) {
   WindowState state;
   g = &state;
-  state.scene = &scene;
   if (!options.script.empty()) {
-    state.script = view::parse_input_script(read_file(options.script), options.script);
+    state.script = std::make_unique<view::ScriptPlayer>(
+        view::parse_input_script(read_file(options.script), options.script), options.script);
     state.scripted = true;
   }
   const int width = options.width > 0 ? options.width : scene.window.width;
@@ -195,13 +267,15 @@ int run_window(scene::Scene& scene, const EngineOptions& options, int argc, char
     return 1;
   }
   state.viewer = std::make_unique<view::Viewer>(scene.camera, render_options, options.time, width, height);
-  state.renderer = std::make_unique<render::Renderer>(scene);
-  state.animator = std::make_unique<anim::Animator>(scene);
-  for (const std::string& w : state.renderer->warnings()) std::fprintf(stderr, "%s\n", w.c_str());
+  state.viewer->set_panel_visible(options.ui);
+  state.live = std::make_unique<platform::LiveScene>(std::move(scene));
+  state.cycle = view::scene_cycle(state.live->scene());
+  state.imgui = std::make_unique<ui::ImGuiLayer>(width, height);
+  for (const std::string& w : state.live->renderer().warnings()) std::fprintf(stderr, "%s\n", w.c_str());
   if (!state.scripted) std::fputs(view::key_bindings_text().c_str(), stdout);
   std::fflush(stdout);
   install_callbacks();
-  state.last_ms = state.fps_since_ms = glutGet(GLUT_ELAPSED_TIME);
+  state.last_ms = glutGet(GLUT_ELAPSED_TIME);
   glutMainLoop();
   g = nullptr;
   return state.exit_status;

@@ -1,5 +1,7 @@
 #pragma once
 // Drawing switches shared by the window (toggled by keys) and headless mode (set by flags).
+#include <cstdint>
+
 #include <glm/glm.hpp>
 
 namespace cg::render {
@@ -11,7 +13,9 @@ struct RenderOptions {
   bool cull_back_faces = true;
   bool lighting = true;  // only takes effect when the scene has lights
   bool textures = true;
+  bool frustum_culling = true;  // skip models whose bounding sphere is outside the view frustum
   glm::vec3 background{0.0f};
+  std::uint32_t lights_off = 0;  // bit i set: the scene's light i is switched off (the panel)
 
   bool operator==(const RenderOptions&) const = default;
 };

@@ -49,7 +49,7 @@ FrameStats Renderer::draw(const anim::Frame& frame, const ViewSetup& view,
   glLoadMatrixf(glm::value_ptr(view.view));
 
   const bool lit = options.lighting && !scene_.lights.empty();
-  set_up_lights(lit);  // light positions are given in world space: modelview = view here
+  set_up_lights(lit, options.lights_off);  // light positions are given in world space: modelview = view here
   glDisable(GL_LIGHTING);
   glDisable(GL_TEXTURE_2D);
   if (options.axes) draw_axes();
@@ -57,7 +57,7 @@ FrameStats Renderer::draw(const anim::Frame& frame, const ViewSetup& view,
   return draw_models(frame, view.view, options, lit);
 }
 
-void Renderer::set_up_lights(bool lit) {
+void Renderer::set_up_lights(bool lit, std::uint32_t lights_off) {
   for (int i = 0; i < max_lights_; ++i) glDisable(static_cast<GLenum>(GL_LIGHT0 + i));
   if (!lit) return;
   // The staff's phase-4 notes: a global ambient of 1 so that material ambient shows without a
@@ -67,6 +67,7 @@ void Renderer::set_up_lights(bool lit) {
   glEnable(GL_NORMALIZE);
   const int count = std::min(static_cast<int>(scene_.lights.size()), max_lights_);
   for (int i = 0; i < count; ++i) {
+    if (i < 32 && (lights_off >> i) & 1u) continue;
     const scene::Light& light = scene_.lights[static_cast<std::size_t>(i)];
     const auto id = static_cast<GLenum>(GL_LIGHT0 + i);
     const float black[4] = {0, 0, 0, 1};

@@ -31,9 +31,12 @@ class Renderer {
   const std::vector<std::string>& warnings() const { return warnings_; }
   std::size_t uploaded_mesh_count() const { return meshes_.size(); }
   std::size_t uploaded_texture_count() const { return textures_.size(); }
+  // The uploaded mesh of Scene::meshes[index] (for passes that draw models their own way:
+  // picking, highlight).
+  const GpuMesh& mesh(std::size_t index) const { return meshes_[index]; }
 
  private:
-  void set_up_lights(bool lit);
+  void set_up_lights(bool lit, std::uint32_t lights_off);
   void draw_axes() const;
   void draw_paths(const anim::Frame& frame, const glm::mat4& view);
   FrameStats draw_models(const anim::Frame& frame, const glm::mat4& view,

@@ -35,7 +35,25 @@ InputEvent key_event(const KeyName& k, bool down) {
   return k.special ? InputEvent::special_event(k.special_key, down) : InputEvent::key_event(k.key, down);
 }
 
+ScriptStep frame_step(int line) {
+  ScriptStep s;
+  s.kind = ScriptStep::Kind::kAdvance, s.seconds = 0.0, s.line = line;
+  return s;
+}
+
+ScriptStep event_step(const InputEvent& e, int line) {
+  ScriptStep s;
+  s.event = e, s.line = line;
+  return s;
+}
+
 }  // namespace
+
+std::vector<ScriptStep> click_steps(int x, int y, int line) {
+  return {event_step(InputEvent::mouse_move(x, y), line), frame_step(line),
+          event_step(InputEvent::mouse_button(MouseButton::kLeft, true, x, y), line), frame_step(line),
+          event_step(InputEvent::mouse_button(MouseButton::kLeft, false, x, y), line), frame_step(line)};
+}
 
 std::vector<ScriptStep> parse_input_script(const std::string& text, const std::string& name) {
   std::vector<ScriptStep> steps;
@@ -81,6 +99,24 @@ std::vector<ScriptStep> parse_input_script(const std::string& text, const std::s
       push_event(InputEvent::mouse_button(MouseButton::kLeft, true, x0, y0));
       push_event(InputEvent::mouse_move(x1, y1));
       push_event(InputEvent::mouse_button(MouseButton::kLeft, false, x1, y1));
+    } else if (command == "move") {
+      need(2, "x y");
+      push_event(InputEvent::mouse_move(integer(args[0]), integer(args[1])));
+    } else if (command == "click") {
+      need(2, "x y");
+      for (const ScriptStep& s : click_steps(integer(args[0]), integer(args[1]), line)) steps.push_back(s);
+    } else if (command == "click-panel") {
+      if (args.empty()) throw UserError(where, "click-panel takes the label of a panel control");
+      ScriptStep s;
+      s.kind = ScriptStep::Kind::kClickPanel, s.line = line;
+      for (const std::string& w : args) s.label += (s.label.empty() ? "" : " ") + w;
+      steps.push_back(s);
+    } else if (command == "wait-reload") {
+      need(1, "the most seconds to wait");
+      ScriptStep s;
+      s.kind = ScriptStep::Kind::kWaitReload, s.seconds = number(args[0]), s.line = line;
+      if (s.seconds <= 0 || s.seconds > 3600) throw UserError(where, "wait-reload needs seconds in (0, 3600]");
+      steps.push_back(s);
     } else if (command == "wheel") {
       need(1, "a step count (+ zooms in)");
       const int steps_count = integer(args[0]);
@@ -107,7 +143,8 @@ std::vector<ScriptStep> parse_input_script(const std::string& text, const std::s
       steps.push_back(s);
     } else {
       throw UserError(where, "unknown script command " + quoted(command) +
-                                 " (key, press, release, drag, wheel, resize, advance, screenshot, quit)");
+                                 " (key, press, release, move, click, drag, wheel, resize, advance, screenshot, "
+                                 "click-panel, wait-reload, quit)");
     }
   }
   return steps;

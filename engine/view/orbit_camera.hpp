@@ -14,6 +14,10 @@ class OrbitCamera {
   // factor < 1 moves closer; the distance stays within [near*2, far/2] of the base camera.
   void zoom(float factor);
   scene::Camera camera() const;
+  // Moves the point circled to `target`, keeping the distance and the heading: the eye moves by
+  // as much as the target does (the follow camera).
+  void set_target(const glm::vec3& target) { base_.look_at = target; }
+  glm::vec3 target() const { return base_.look_at; }
   float distance() const { return distance_; }
   float pitch() const { return heading_.pitch; }
   float yaw() const { return heading_.yaw; }

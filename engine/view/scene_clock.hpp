@@ -15,12 +15,15 @@ class SceneClock {
 
   bool paused() const { return paused_; }
   void toggle_pause() { paused_ = !paused_; }
+  void set_paused(bool paused) { paused_ = paused; }
   // Speed is a positive factor, kept in [1/64, 64] and stepped by doubling or halving.
   double speed() const { return speed_; }
   void faster() { speed_ = speed_ * 2.0 > 64.0 ? 64.0 : speed_ * 2.0; }
   void slower() { speed_ = speed_ / 2.0 < 1.0 / 64.0 ? 1.0 / 64.0 : speed_ / 2.0; }
+  void set_speed(double speed) { speed_ = speed > 64.0 ? 64.0 : speed < 1.0 / 64.0 ? 1.0 / 64.0 : speed; }
   bool reversed() const { return reversed_; }
   void toggle_reverse() { reversed_ = !reversed_; }
+  void set_reversed(bool reversed) { reversed_ = reversed; }
 
  private:
   double time_;

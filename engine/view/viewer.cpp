@@ -1,6 +1,8 @@
 #include "view/viewer.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <utility>
 
 namespace cg::view {
@@ -10,6 +12,13 @@ constexpr float kTurnDegreesPerSecond = 90.0f;
 constexpr float kDragDegreesPerPixel = 0.4f;
 constexpr float kZoomPerWheelStep = 0.9f;
 constexpr float kZoomPerSecond = 0.35f;  // orbit distance factor per second of w held
+constexpr int kClickSlop = 3;  // pixels a held button may move and still be a click
+
+bool same_camera(const scene::Camera& a, const scene::Camera& b) {
+  return a.position == b.position && a.look_at == b.look_at && a.up == b.up &&
+         a.fov_degrees == b.fov_degrees && a.near_plane == b.near_plane && a.far_plane == b.far_plane &&
+         a.from_file == b.from_file;
+}
 }  // namespace
 
 const char* camera_mode_name(CameraMode mode) {
@@ -42,6 +51,9 @@ const std::vector<KeyBinding>& key_bindings() {
       {". / ,", "time twice as fast / half as fast"},
       {"v", "time forwards / backwards"},
       {"p", "save a PNG screenshot (screenshot-NNN.png in the working folder)"},
+      {"u", "panel on / off"},
+      {"left click", "select the model under the cursor (on empty space: clear)"},
+      {"o", "follow the selection with the orbit camera on / off"},
   };
   return bindings;
 }
@@ -66,18 +78,58 @@ render::RenderOptions initial_window_options(const render::RenderOptions& from_c
 Viewer::Viewer(const scene::Camera& scene_camera, const render::RenderOptions& options,
                double start_time, int width, int height)
     : scene_camera_(scene_camera), options_(options), clock_(start_time), width_(width),
-      height_(height) {
+      height_(height), fov_(std::clamp(scene_camera.fov_degrees, kMinFov, kMaxFov)) {
   orbit_.reset(scene_camera_);
   fly_.reset(scene_camera_);
 }
 
 scene::Camera Viewer::camera() const {
-  switch (mode_) {
-    case CameraMode::kOrbit: return orbit_.camera();
-    case CameraMode::kFly: return fly_.camera();
-    case CameraMode::kScene: break;
+  scene::Camera c = scene_camera_;
+  if (mode_ == CameraMode::kOrbit) c = orbit_.camera();
+  if (mode_ == CameraMode::kFly) c = fly_.camera();
+  c.fov_degrees = fov_;
+  return c;
+}
+
+void Viewer::set_fov(float degrees) { fov_ = std::clamp(degrees, kMinFov, kMaxFov); }
+
+void Viewer::select(const Selection& selection, const std::string& what) {
+  selection_ = selection;
+  message_ = selection.empty() ? std::string("selection cleared") : "selected " + what;
+  if (selection.empty()) following_ = false;
+}
+
+void Viewer::keep_selection(const Selection& selection) {
+  selection_ = selection;
+  if (selection.empty()) following_ = false;
+}
+
+void Viewer::set_following(bool on) {
+  if (on == following_) return;
+  if (on && selection_.empty()) {
+    message_ = "follow: nothing selected (click a model first)";
+    return;
   }
-  return scene_camera_;
+  if (on && mode_ != CameraMode::kOrbit) set_mode(CameraMode::kOrbit);
+  following_ = on;
+  message_ = on ? "follow on" : "follow off";
+}
+
+void Viewer::track(const std::optional<glm::vec3>& centre) {
+  if (!following_) return;
+  if (!centre) {
+    following_ = false;
+    message_ = "follow off (the selection is not drawn)";
+    return;
+  }
+  orbit_.set_target(*centre);
+}
+
+void Viewer::scene_reloaded(const scene::Camera& camera) {
+  if (!camera.from_file && !scene_camera_.from_file) return;  // keep the framing already shown
+  if (same_camera(camera, scene_camera_)) return;
+  scene_camera_ = camera;
+  fov_ = std::clamp(camera.fov_degrees, kMinFov, kMaxFov);
 }
 
 void Viewer::set_mode(CameraMode mode) {
@@ -93,6 +145,7 @@ void Viewer::set_mode(CameraMode mode) {
     orbit_.reset(scene_camera_);
     fly_.reset(scene_camera_);
   }
+  if (mode != CameraMode::kOrbit) following_ = false;
   mode_ = mode;
   message_ = std::string("camera: ") + camera_mode_name(mode);
 }
@@ -107,13 +160,15 @@ void Viewer::handle(const InputEvent& e) {
     case InputEvent::Type::kKey: on_key(e.key, e.down); break;
     case InputEvent::Type::kSpecial: on_special(e.special, e.down); break;
     case InputEvent::Type::kMouseButton:
-      if (e.button == MouseButton::kLeft) {
-        dragging_ = e.down;
-        last_x_ = e.x, last_y_ = e.y;
-        if (e.down && mode_ == CameraMode::kScene) set_mode(CameraMode::kOrbit);
-      }
+      if (e.button == MouseButton::kLeft) on_left_button(e);
       break;
     case InputEvent::Type::kMouseMove:
+      if (dragging_ && !drag_moved_ &&
+          std::abs(e.x - press_x_) + std::abs(e.y - press_y_) > kClickSlop) {
+        drag_moved_ = true;  // a drag in the scene camera takes over with the orbit camera
+        if (mode_ == CameraMode::kScene) set_mode(CameraMode::kOrbit);
+      }
+      if (dragging_ && !drag_moved_) break;  // still a click: the view holds still
       if (dragging_) {
         const float dx = static_cast<float>(e.x - last_x_), dy = static_cast<float>(e.y - last_y_);
         if (mode_ == CameraMode::kFly) fly_.turn(-dx * kDragDegreesPerPixel, -dy * kDragDegreesPerPixel);
@@ -131,6 +186,19 @@ void Viewer::handle(const InputEvent& e) {
       height_ = e.height > 0 ? e.height : 1;
       break;
   }
+}
+
+void Viewer::on_left_button(const InputEvent& e) {
+  if (e.down) {
+    dragging_ = true;
+    drag_moved_ = false;
+    press_x_ = last_x_ = e.x;
+    press_y_ = last_y_ = e.y;
+    return;
+  }
+  if (dragging_ && !drag_moved_) pick_request_ = std::make_pair(press_x_, press_y_);
+  dragging_ = drag_moved_ = false;
+  last_x_ = e.x, last_y_ = e.y;
 }
 
 void Viewer::on_key(char key, bool down) {
@@ -182,6 +250,11 @@ void Viewer::on_key(char key, bool down) {
       message_ = clock_.reversed() ? "time backwards" : "time forwards";
       break;
     case 'p': screenshot_ = true; break;
+    case 'u':
+      panel_visible_ = !panel_visible_;
+      message_ = panel_visible_ ? "panel on" : "panel off";
+      break;
+    case 'o': set_following(!following_); break;
     default: break;
   }
 }

@@ -2,9 +2,12 @@
 // The interactive viewer's state and its reaction to input: cameras, drawing toggles, the scene
 // clock. No GL and no GLUT: the window feeds it events and asks it what to draw, and the tests
 // do the same without a window.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "render/options.hpp"
 #include "scene/scene.hpp"
@@ -12,6 +15,7 @@
 #include "view/input_event.hpp"
 #include "view/orbit_camera.hpp"
 #include "view/scene_clock.hpp"
+#include "view/selection.hpp"
 
 namespace cg::view {
 
@@ -46,6 +50,39 @@ class Viewer {
   int width() const { return width_; }
   int height() const { return height_; }
 
+  // What the panel edits directly (the keys above do the same through handle()).
+  void set_mode(CameraMode mode);
+  void set_options(const render::RenderOptions& options) { options_ = options; }
+  SceneClock& clock() { return clock_; }
+  // The field of view of every camera, in degrees, kept in [kMinFov, kMaxFov].
+  static constexpr float kMinFov = 5.0f, kMaxFov = 150.0f;
+  float fov() const { return fov_; }
+  void set_fov(float degrees);
+  // The ImGui panel (window only; 'u' flips it).
+  bool panel_visible() const { return panel_visible_; }
+  void set_panel_visible(bool visible) { panel_visible_ = visible; }
+
+  // Selection: a left click that does not drag asks the platform to pick what is drawn under the
+  // cursor (take_pick_request), which answers with select(). An empty selection ends follow.
+  const Selection& selection() const { return selection_; }
+  // `what` names the selection for the terminal ("model planet.3d (solar.xml:40)").
+  void select(const Selection& selection, const std::string& what);
+  // The same without a message (a selection carried over a reload).
+  void keep_selection(const Selection& selection);
+  std::optional<std::pair<int, int>> take_pick_request() { return std::exchange(pick_request_, std::nullopt); }
+
+  // Follow: the orbit camera keeps the selection's centre at the middle of the view, keeping its
+  // distance and heading; the platform calls track() with that centre every frame. Turning it on
+  // switches to the orbit camera (without a jump); leaving the orbit camera turns it off, and
+  // turning it off leaves the view where it is.
+  bool following() const { return following_; }
+  void set_following(bool on);
+  void track(const std::optional<glm::vec3>& centre);
+
+  // The scene file was loaded again: its camera replaces the scene camera when the file's
+  // <camera> changed (a camera the loader framed is kept); every other state stays.
+  void scene_reloaded(const scene::Camera& camera);
+
   // Requests the platform carries out; each take_*() returns true once per request.
   bool quit_requested() const { return quit_; }
   bool take_screenshot_request() { return std::exchange(screenshot_, false); }
@@ -56,7 +93,7 @@ class Viewer {
  private:
   void on_key(char key, bool down);
   void on_special(SpecialKey key, bool down);
-  void set_mode(CameraMode mode);
+  void on_left_button(const InputEvent& e);
   void toggle(bool& flag, const char* name);
 
   scene::Camera scene_camera_;
@@ -71,7 +108,15 @@ class Viewer {
   bool forward_ = false, back_ = false, left_ = false, right_ = false, rise_ = false, sink_ = false;
   bool turn_left_ = false, turn_right_ = false, turn_up_ = false, turn_down_ = false;
   bool dragging_ = false;
+  bool drag_moved_ = false;  // the held button moved past kClickSlop: a drag, not a click
+  int press_x_ = 0, press_y_ = 0;
   int last_x_ = 0, last_y_ = 0;
+
+  float fov_;
+  bool panel_visible_ = true;
+  Selection selection_;
+  bool following_ = false;
+  std::optional<std::pair<int, int>> pick_request_;
 
   bool quit_ = false, screenshot_ = false, help_ = false;
   std::string message_;

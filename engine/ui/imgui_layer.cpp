@@ -1,0 +1,109 @@
+#include "ui/imgui_layer.hpp"
+
+#include <GL/freeglut.h>
+#include <imgui.h>
+#include <imgui_impl_glut.h>
+#include <imgui_impl_opengl2.h>
+
+namespace cg::ui {
+
+namespace {
+
+int glut_button(view::MouseButton b) {
+  switch (b) {
+    case view::MouseButton::kLeft: return GLUT_LEFT_BUTTON;
+    case view::MouseButton::kMiddle: return GLUT_MIDDLE_BUTTON;
+    case view::MouseButton::kRight: return GLUT_RIGHT_BUTTON;
+  }
+  return GLUT_LEFT_BUTTON;
+}
+
+int glut_special(view::SpecialKey k) {
+  switch (k) {
+    case view::SpecialKey::kLeft: return GLUT_KEY_LEFT;
+    case view::SpecialKey::kRight: return GLUT_KEY_RIGHT;
+    case view::SpecialKey::kUp: return GLUT_KEY_UP;
+    case view::SpecialKey::kDown: return GLUT_KEY_DOWN;
+    case view::SpecialKey::kPageUp: return GLUT_KEY_PAGE_UP;
+    case view::SpecialKey::kPageDown: return GLUT_KEY_PAGE_DOWN;
+    case view::SpecialKey::kHome: return GLUT_KEY_HOME;
+    case view::SpecialKey::kF1: return GLUT_KEY_F1;
+    case view::SpecialKey::kNone: break;
+  }
+  return -1;
+}
+
+// The same KeysDown layout as the backend's ImGui_ImplGLUT_KeyboardFunc (characters at their
+// code, letters under both cases, special keys at 256 + GLUT's code). The backend's own key
+// functions are not called because they ask GLUT for the modifier keys, which GLUT answers only
+// inside its input callbacks, and scripted keys come from outside them.
+void set_key(ImGuiIO& io, int index, bool down) {
+  if (index >= 0 && index < static_cast<int>(IM_ARRAYSIZE(io.KeysDown))) io.KeysDown[index] = down;
+}
+
+}  // namespace
+
+ImGuiLayer::ImGuiLayer(int width, int height) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // no imgui.ini left in the user's folder
+  io.LogFilename = nullptr;
+  ImGui::StyleColorsDark();
+  ImGui_ImplGLUT_Init();
+  ImGui_ImplOpenGL2_Init();
+  ImGui_ImplGLUT_ReshapeFunc(width, height);
+}
+
+ImGuiLayer::~ImGuiLayer() {
+  ImGui_ImplOpenGL2_Shutdown();
+  ImGui_ImplGLUT_Shutdown();
+  ImGui::DestroyContext();
+}
+
+bool ImGuiLayer::feed(const view::InputEvent& e) {
+  ImGuiIO& io = ImGui::GetIO();
+  // Decided on what ImGui saw in its last frame (the pointer over the panel, a control held).
+  const bool mouse = io.WantCaptureMouse, keyboard = io.WantCaptureKeyboard;
+  switch (e.type) {
+    case view::InputEvent::Type::kResize:
+      ImGui_ImplGLUT_ReshapeFunc(e.width > 0 ? e.width : 1, e.height > 0 ? e.height : 1);
+      return false;
+    case view::InputEvent::Type::kMouseMove:
+      last_x_ = e.x, last_y_ = e.y;
+      ImGui_ImplGLUT_MotionFunc(e.x, e.y);
+      return mouse;
+    case view::InputEvent::Type::kMouseButton:
+      last_x_ = e.x, last_y_ = e.y;
+      ImGui_ImplGLUT_MouseFunc(glut_button(e.button), e.down ? GLUT_DOWN : GLUT_UP, e.x, e.y);
+      return e.down && mouse;
+    case view::InputEvent::Type::kWheel:
+      ImGui_ImplGLUT_MouseWheelFunc(0, e.wheel, last_x_, last_y_);
+      return mouse;
+    case view::InputEvent::Type::kKey: {
+      const auto c = static_cast<unsigned char>(e.key);
+      if (e.down && c >= 32) io.AddInputCharacter(c);
+      set_key(io, c, e.down);
+      if (c >= 'a' && c <= 'z') set_key(io, c - 'a' + 'A', e.down);
+      return e.down && keyboard;
+    }
+    case view::InputEvent::Type::kSpecial: {
+      const int k = glut_special(e.special);
+      if (k >= 0) set_key(io, 256 + k, e.down);
+      return e.down && keyboard;
+    }
+  }
+  return false;
+}
+
+void ImGuiLayer::begin_frame() {
+  ImGui_ImplOpenGL2_NewFrame();
+  ImGui_ImplGLUT_NewFrame();  // also ImGui::NewFrame()
+}
+
+void ImGuiLayer::end_frame() {
+  ImGui::Render();
+  ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+}
+
+}  // namespace cg::ui

@@ -1,0 +1,57 @@
+#pragma once
+// The viewer's panel: the scene's group tree, time, view switches, lights, statistics, the
+// scene's warnings and, while the files on disk do not load, the error. It reads and edits the
+// Viewer (and the lights of the Scene) directly, as the keys do; it owns no viewer state.
+//
+// Contract: draw() runs between ImGuiLayer::begin_frame() and end_frame(), once a frame.
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "render/frame_stats.hpp"
+#include "scene/scene.hpp"
+#include "view/frame_times.hpp"
+#include "view/selection.hpp"
+#include "view/viewer.hpp"
+
+namespace cg::ui {
+
+// What one frame of the panel shows; the references must stay valid during draw().
+struct PanelInput {
+  view::Viewer& viewer;
+  scene::Scene& scene;
+  const render::FrameStats& stats;        // the previous frame's drawing
+  const view::FrameTimes& frame_times;
+  const std::vector<std::string>& warnings;  // the scene's and the renderer's
+  const std::string& reload_error;        // empty while the files on disk load
+  double cycle = 0.0;                     // view::scene_cycle of the scene
+};
+
+class Panel {
+ public:
+  void draw(PanelInput& in);
+
+  // The window pixel at the middle of the control labelled `label` as last drawn ("wireframe",
+  // "orbit", "follow selection", a section's name, "group 3", "model 3.0", "light 1"), for
+  // input scripts; nullopt when it was not on screen.
+  std::optional<std::pair<int, int>> control_centre(const std::string& label) const;
+
+ private:
+  void remember(const std::string& label);
+  void scene_section(PanelInput& in);
+  void group_node(PanelInput& in, int group, const std::vector<std::vector<int>>& children);
+  void time_section(PanelInput& in);
+  void view_section(PanelInput& in);
+  void lights_section(PanelInput& in);
+  void stats_section(PanelInput& in);
+  void select(PanelInput& in, const view::Selection& selection);
+
+  std::unordered_map<std::string, std::pair<int, int>> controls_;  // this frame's
+  std::unordered_map<std::string, std::pair<int, int>> shown_;     // the last finished frame's
+  view::Selection shown_selection_;  // a different viewer selection was made elsewhere: reveal it
+  bool reveal_ = false;
+};
+
+}  // namespace cg::ui
