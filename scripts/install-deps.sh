@@ -7,6 +7,7 @@ packages=(
   cmake g++ ninja-build pkg-config          # build
   freeglut3-dev                             # the interactive window
   libglew-dev                               # GL capability check in the window
+  libimgui-dev                              # the window's panel: Dear ImGui, its backends' sources
   libegl-dev libegl-mesa0 libgl1-mesa-dri   # headless rendering with EGL (the engine's --headless)
   libosmesa6-dev                            # headless rendering with OSMesa (the test suite)
   libtinyxml2-dev                           # scene files

@@ -50,8 +50,16 @@ add_dependencies(conformance_tests generator)
 gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conformance)
 
 # The real window under Xvfb, driven by an input script and by xdotool.
-add_executable(window_tests window/window_test.cpp)
+file(GLOB window_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/window/*_test.cpp)
+add_executable(window_tests ${window_sources})
 target_link_libraries(window_tests PRIVATE cg_headless_osmesa cg_test_fixtures GTest::gtest_main)
 target_compile_definitions(window_tests PRIVATE CG_ENGINE_EXE="$<TARGET_FILE:engine>")
 add_dependencies(window_tests engine)
 gtest_discover_tests(window_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS window RUN_SERIAL TRUE)
+
+# The build's own logic: where Dear ImGui's backend sources come from (plain or .gz).
+add_test(NAME imgui_backend_sources_plain_gzipped_or_missing
+         COMMAND ${CMAKE_COMMAND} -DWORK=${PROJECT_BINARY_DIR}/test-scratch/imgui-backends
+                 -DMODULE=${PROJECT_SOURCE_DIR}/engine/ui/ImGuiBackends.cmake
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/imgui_backend_source_test.cmake)
+set_tests_properties(imgui_backend_sources_plain_gzipped_or_missing PROPERTIES LABELS build)

@@ -49,6 +49,7 @@ struct WindowState {
   // Script replay: the clock moves only by the script's `advance` steps.
   std::unique_ptr<view::ScriptPlayer> script;
   bool scripted = false;
+  bool drawn_once = false;  // a script starts after the first frame, as a person would
   int last_ms = 0;
   int title_since_ms = -1000000;
   int screenshot_count = 0;
@@ -95,7 +96,7 @@ class ScriptHost : public view::ScriptPlayer::Host {
     if (!g->viewer->panel_visible()) return std::nullopt;
     return g->panel.control_centre(label);
   }
-  int reload_attempts() const override { return g->live->reload().attempts(); }
+  int reload_outcomes() const override { return g->live->reload().outcomes(); }
   bool reload_pending() const override { return g->live->reload().pending(); }
   double now() const override { return seconds_now(); }
 };
@@ -126,7 +127,7 @@ void display() {
   if (g->closing) return;
   const int now = glutGet(GLUT_ELAPSED_TIME);
   view::ScriptPlayer::FrameWork work;
-  if (g->scripted) {
+  if (g->scripted && g->drawn_once) {
     ScriptHost host;
     work = g->script->run(host);
     if (!work.error.empty()) {
@@ -139,9 +140,10 @@ void display() {
       close_window();
       return;
     }
-  } else {
+  } else if (!g->scripted) {
     g->viewer->update((now - g->last_ms) / 1000.0);
   }
+  g->drawn_once = true;
   if (now > g->last_ms) g->frame_times.add((now - g->last_ms) / 1000.0);
   g->last_ms = now;
 
@@ -196,6 +198,10 @@ view::SpecialKey special_of(int key) {
     case GLUT_KEY_PAGE_DOWN: return view::SpecialKey::kPageDown;
     case GLUT_KEY_HOME: return view::SpecialKey::kHome;
     case GLUT_KEY_F1: return view::SpecialKey::kF1;
+    case GLUT_KEY_CTRL_L:
+    case GLUT_KEY_CTRL_R: return view::SpecialKey::kCtrl;
+    case GLUT_KEY_SHIFT_L:
+    case GLUT_KEY_SHIFT_R: return view::SpecialKey::kShift;
     default: return view::SpecialKey::kNone;
   }
 }

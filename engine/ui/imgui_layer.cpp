@@ -28,6 +28,8 @@ int glut_special(view::SpecialKey k) {
     case view::SpecialKey::kPageDown: return GLUT_KEY_PAGE_DOWN;
     case view::SpecialKey::kHome: return GLUT_KEY_HOME;
     case view::SpecialKey::kF1: return GLUT_KEY_F1;
+    case view::SpecialKey::kCtrl: return GLUT_KEY_CTRL_L;
+    case view::SpecialKey::kShift: return GLUT_KEY_SHIFT_L;
     case view::SpecialKey::kNone: break;
   }
   return -1;
@@ -39,6 +41,10 @@ int glut_special(view::SpecialKey k) {
 // inside its input callbacks, and scripted keys come from outside them.
 void set_key(ImGuiIO& io, int index, bool down) {
   if (index >= 0 && index < static_cast<int>(IM_ARRAYSIZE(io.KeysDown))) io.KeysDown[index] = down;
+}
+
+int button_index(int glut_button) {
+  return glut_button == GLUT_LEFT_BUTTON ? 0 : glut_button == GLUT_RIGHT_BUTTON ? 1 : 2;
 }
 
 }  // namespace
@@ -61,6 +67,13 @@ ImGuiLayer::~ImGuiLayer() {
   ImGui::DestroyContext();
 }
 
+void ImGuiLayer::press_key(int index, bool down) {
+  if (index < 0 || index >= static_cast<int>(key_fresh_.size())) return;
+  if (down) key_fresh_[static_cast<std::size_t>(index)] = true;
+  if (!down && key_fresh_[static_cast<std::size_t>(index)]) held_keys_.push_back(index);
+  else set_key(ImGui::GetIO(), index, down);
+}
+
 bool ImGuiLayer::feed(const view::InputEvent& e) {
   ImGuiIO& io = ImGui::GetIO();
   // Decided on what ImGui saw in its last frame (the pointer over the panel, a control held).
@@ -73,23 +86,30 @@ bool ImGuiLayer::feed(const view::InputEvent& e) {
       last_x_ = e.x, last_y_ = e.y;
       ImGui_ImplGLUT_MotionFunc(e.x, e.y);
       return mouse;
-    case view::InputEvent::Type::kMouseButton:
+    case view::InputEvent::Type::kMouseButton: {
       last_x_ = e.x, last_y_ = e.y;
-      ImGui_ImplGLUT_MouseFunc(glut_button(e.button), e.down ? GLUT_DOWN : GLUT_UP, e.x, e.y);
+      const int button = glut_button(e.button);
+      bool& fresh = button_fresh_[static_cast<std::size_t>(button_index(button))];
+      if (e.down) fresh = true;
+      if (!e.down && fresh) held_buttons_.push_back({button, e.x, e.y});
+      else ImGui_ImplGLUT_MouseFunc(button, e.down ? GLUT_DOWN : GLUT_UP, e.x, e.y);
       return e.down && mouse;
+    }
     case view::InputEvent::Type::kWheel:
       ImGui_ImplGLUT_MouseWheelFunc(0, e.wheel, last_x_, last_y_);
       return mouse;
     case view::InputEvent::Type::kKey: {
       const auto c = static_cast<unsigned char>(e.key);
       if (e.down && c >= 32) io.AddInputCharacter(c);
-      set_key(io, c, e.down);
-      if (c >= 'a' && c <= 'z') set_key(io, c - 'a' + 'A', e.down);
+      press_key(c, e.down);
+      if (c >= 'a' && c <= 'z') press_key(c - 'a' + 'A', e.down);
       return e.down && keyboard;
     }
     case view::InputEvent::Type::kSpecial: {
       const int k = glut_special(e.special);
-      if (k >= 0) set_key(io, 256 + k, e.down);
+      if (k >= 0) press_key(256 + k, e.down);
+      if (e.special == view::SpecialKey::kCtrl) io.KeyCtrl = e.down;
+      if (e.special == view::SpecialKey::kShift) io.KeyShift = e.down;
       return e.down && keyboard;
     }
   }
@@ -98,7 +118,13 @@ bool ImGuiLayer::feed(const view::InputEvent& e) {
 
 void ImGuiLayer::begin_frame() {
   ImGui_ImplOpenGL2_NewFrame();
-  ImGui_ImplGLUT_NewFrame();  // also ImGui::NewFrame()
+  ImGui_ImplGLUT_NewFrame();  // also ImGui::NewFrame(): it has now seen every press so far
+  key_fresh_.fill(false);
+  button_fresh_.fill(false);
+  for (int key : held_keys_) set_key(ImGui::GetIO(), key, false);
+  for (const HeldButton& b : held_buttons_) ImGui_ImplGLUT_MouseFunc(b.glut_button, GLUT_UP, b.x, b.y);
+  held_keys_.clear();
+  held_buttons_.clear();
 }
 
 void ImGuiLayer::end_frame() {

@@ -8,9 +8,17 @@
 // (ImGui's WantCaptureMouse), keys while a panel field is typed in (WantCaptureKeyboard).
 // Releases always reach the viewer too, so a key or drag it saw start never sticks.
 //
+// ImGui 1.86 reads keys and buttons as state at each frame, so a press released before the next
+// frame would never be seen (a quick click at a low frame rate, or a scripted key). A release
+// that comes before ImGui has seen its press is therefore held back until after the next
+// begin_frame().
+//
 // Contract: construct and destroy with the window's GL context current; one at a time (ImGui's
 // backends keep global state). Each drawn frame that shows the panel calls begin_frame(), builds
 // widgets, then end_frame().
+#include <array>
+#include <vector>
+
 #include "view/input_event.hpp"
 
 namespace cg::ui {
@@ -29,7 +37,18 @@ class ImGuiLayer {
   void end_frame();
 
  private:
+  void press_key(int index, bool down);
+
   int last_x_ = 0, last_y_ = 0;  // the pointer, for wheel events (which carry no position)
+  // Pressed since the last begin_frame(): ImGui has not seen these down yet.
+  std::array<bool, 512> key_fresh_{};
+  std::array<bool, 3> button_fresh_{};
+  // Releases held back until ImGui has seen the press.
+  std::vector<int> held_keys_;
+  struct HeldButton {
+    int glut_button, x, y;
+  };
+  std::vector<HeldButton> held_buttons_;
 };
 
 }  // namespace cg::ui

@@ -3,7 +3,9 @@
 // these events and hand them to the Viewer, which is why viewer logic is testable without a window.
 namespace cg::view {
 
-enum class SpecialKey { kNone, kLeft, kRight, kUp, kDown, kPageUp, kPageDown, kHome, kF1 };
+// kCtrl and kShift: the modifier keys themselves, pressed and released (freeglut reports them
+// as special keys); the viewer ignores them, the panel needs them (Ctrl+click types a value).
+enum class SpecialKey { kNone, kLeft, kRight, kUp, kDown, kPageUp, kPageDown, kHome, kF1, kCtrl, kShift };
 enum class MouseButton { kLeft, kMiddle, kRight };
 
 struct InputEvent {

@@ -18,11 +18,15 @@ struct KeyName {
 bool parse_key(const std::string& word, KeyName& out) {
   static const std::pair<const char*, SpecialKey> specials[] = {
       {"left", SpecialKey::kLeft}, {"right", SpecialKey::kRight}, {"up", SpecialKey::kUp},
-      {"down", SpecialKey::kDown}, {"f1", SpecialKey::kF1}};
+      {"down", SpecialKey::kDown}, {"f1", SpecialKey::kF1}, {"ctrl", SpecialKey::kCtrl},
+      {"shift", SpecialKey::kShift}};
   for (const auto& [name, key] : specials)
     if (iequals(word, name)) return out = {true, 0, key}, true;
   if (iequals(word, "space")) return out = {false, ' ', SpecialKey::kNone}, true;
   if (iequals(word, "esc") || iequals(word, "escape")) return out = {false, 27, SpecialKey::kNone}, true;
+  if (iequals(word, "enter") || iequals(word, "return")) return out = {false, 13, SpecialKey::kNone}, true;
+  if (iequals(word, "backspace")) return out = {false, 8, SpecialKey::kNone}, true;
+  if (iequals(word, "tab")) return out = {false, 9, SpecialKey::kNone}, true;
   if (word.size() == 1) {
     char c = word[0];
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
@@ -88,7 +92,8 @@ std::vector<ScriptStep> parse_input_script(const std::string& text, const std::s
       steps.push_back(s);
     };
     if (command == "key" || command == "press" || command == "release") {
-      need(1, "one key name (a letter, space, esc, left, right, up, down, f1)");
+      need(1, "one key name (a letter or digit, space, esc, enter, backspace, tab, left, right, up, "
+              "down, f1, ctrl, shift)");
       KeyName k;
       if (!parse_key(args[0], k)) throw UserError(where, "unknown key " + quoted(args[0]));
       if (command != "release") push_event(key_event(k, true));

@@ -12,19 +12,17 @@ bool LiveReload::due(double now) const {
   return pending_ && (now - last_change_ >= settle_ || now - first_change_ >= latest_);
 }
 
-void LiveReload::finish() {
-  pending_ = false;
-  ++attempts_;
-}
-
 void LiveReload::succeeded() {
-  finish();
+  pending_ = false;
+  ++outcomes_;
   error_.clear();
 }
 
 void LiveReload::failed(const std::string& message) {
-  finish();
-  error_ = message.empty() ? "the scene did not load" : message;
+  pending_ = false;
+  const std::string shown = message.empty() ? "the scene did not load" : message;
+  if (shown != error_) ++outcomes_;
+  error_ = shown;
 }
 
 }  // namespace cg::view

@@ -28,17 +28,18 @@ class LiveReload {
   // The last failure's message while the files on disk do not load; empty when they do.
   const std::string& error() const { return error_; }
   bool broken() const { return !error_.empty(); }
-  // Reload attempts finished so far, good or bad.
-  int attempts() const { return attempts_; }
+  // Reloads that changed what the viewer shows: every success, and every failure whose message
+  // differs from the failure before it. (While the files are broken, any change in their folders
+  // retries the load; a retry that fails the same way changes nothing and is not counted.)
+  int outcomes() const { return outcomes_; }
 
  private:
-  void finish();
 
   double settle_, latest_;
   bool pending_ = false;
   double first_change_ = 0.0, last_change_ = 0.0;
   std::string error_;
-  int attempts_ = 0;
+  int outcomes_ = 0;
 };
 
 }  // namespace cg::view

@@ -47,8 +47,8 @@ ScriptPlayer::FrameWork ScriptPlayer::run(Host& host) {
       }
       case ScriptStep::Kind::kWaitReload: {
         // Satisfied by any reload the script has not waited for yet, once no other is pending.
-        if (host.reload_attempts() > reloads_seen_ && !host.reload_pending()) {
-          reloads_seen_ = host.reload_attempts();
+        if (host.reload_outcomes() > reloads_seen_ && !host.reload_pending()) {
+          reloads_seen_ = host.reload_outcomes();
           waiting_since_.reset();
           consume();
           break;

@@ -26,8 +26,9 @@ class ScriptPlayer {
     virtual void advance(double seconds) = 0;
     // The window pixel at the middle of the panel control labelled `label` as last drawn.
     virtual std::optional<std::pair<int, int>> panel_control(const std::string& label) const = 0;
-    // Reloads of the scene finished so far, and whether one is waiting to run.
-    virtual int reload_attempts() const = 0;
+    // Reloads that changed what the window shows (view::LiveReload::outcomes), and whether one
+    // is waiting to run.
+    virtual int reload_outcomes() const = 0;
     virtual bool reload_pending() const = 0;
     // Real (wall-clock) seconds, any origin.
     virtual double now() const = 0;
@@ -51,7 +52,7 @@ class ScriptPlayer {
   std::string name_;
   std::size_t next_ = 0;
   std::deque<ScriptStep> pending_;  // steps a click-panel expanded into, run before steps_[next_]
-  int reloads_seen_ = 0;            // reload attempts that a wait-reload has already consumed
+  int reloads_seen_ = 0;            // reload outcomes that a wait-reload has already consumed
   std::optional<double> waiting_since_;
 };
 

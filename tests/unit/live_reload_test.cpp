@@ -16,7 +16,7 @@ TEST(LiveReload, waits_for_the_files_to_settle_then_reloads_once) {
   EXPECT_TRUE(r.due(1.13));
   r.succeeded();
   EXPECT_FALSE(r.due(5.0));
-  EXPECT_EQ(r.attempts(), 1);
+  EXPECT_EQ(r.outcomes(), 1);
 }
 
 TEST(LiveReload, a_burst_that_never_settles_still_reloads_in_time) {
@@ -37,13 +37,16 @@ TEST(LiveReload, a_failure_keeps_its_message_until_a_load_succeeds) {
   EXPECT_TRUE(r.broken());
   EXPECT_EQ(r.error(), "scene.xml:3: unknown light type \"laser\"");
   r.file_changed(1.0);
+  r.failed("scene.xml:3: unknown light type \"laser\"");  // a retry that changes nothing
+  EXPECT_EQ(r.outcomes(), 1) << "the same failure again shows nothing new";
+  r.file_changed(1.5);
   r.failed("scene.xml:4: another mistake");
   EXPECT_EQ(r.error(), "scene.xml:4: another mistake");
   r.file_changed(2.0);
   r.succeeded();
   EXPECT_FALSE(r.broken());
   EXPECT_EQ(r.error(), "");
-  EXPECT_EQ(r.attempts(), 3);
+  EXPECT_EQ(r.outcomes(), 3);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ struct FakeWindow : ScriptPlayer::Host {
   std::optional<std::pair<int, int>> panel_control(const std::string& label) const override {
     return label == "wireframe" ? control : std::nullopt;
   }
-  int reload_attempts() const override { return reloads; }
+  int reload_outcomes() const override { return reloads; }
   bool reload_pending() const override { return pending; }
   double now() const override { return clock; }
 };

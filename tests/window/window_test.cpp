@@ -60,7 +60,8 @@ TEST_F(Window, scripted_session_matches_its_golden_and_the_headless_frame) {
     std::fputs(kScript, f);
     std::fclose(f);
   }
-  const auto r = under_xvfb({CG_ENGINE_EXE, scene_path_, "--script", "script.txt"});
+  // Without the panel: this compares the picture of the scene alone.
+  const auto r = under_xvfb({CG_ENGINE_EXE, scene_path_, "--script", "script.txt", "--no-ui"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("wrote window.png"), std::string::npos) << r.out;
   const cg::Image shot = cg::read_image(folder_ + "/window.png");
