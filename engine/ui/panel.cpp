@@ -32,11 +32,12 @@ void place_after(const SourcePos& where) {
 
 }  // namespace
 
-void Panel::remember(const std::string& label) {
+void Panel::remember(const std::string& label, bool box_at_left) {
   if (!ImGui::IsItemVisible()) return;
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-  // A checkbox's or radio button's box is at the left of its item: aim there.
-  const float x = std::min((a.x + b.x) * 0.5f, a.x + ImGui::GetFrameHeight() * 0.5f);
+  const float box = a.x + ImGui::GetFrameHeight() * 0.5f;
+  const float label_start = a.x + ImGui::GetTreeNodeToLabelSpacing() + 4.0f;
+  const float x = box_at_left ? std::min((a.x + b.x) * 0.5f, box) : std::min((a.x + b.x) * 0.5f, label_start);
   controls_[label] = {static_cast<int>(std::lround(x)), static_cast<int>(std::lround((a.y + b.y) * 0.5f))};
 }
 
@@ -113,7 +114,7 @@ void Panel::scene_section(PanelInput& in) {
   ImGui::BeginDisabled(s.empty());
   if (ImGui::Checkbox("follow selection (o)", &follow)) in.viewer.set_following(follow);
   ImGui::EndDisabled();
-  remember("follow selection");
+  remember("follow selection", true);
   if (in.scene.groups.empty()) return;
   const std::vector<std::vector<int>> children = view::group_children(in.scene);
   group_node(in, 0, children);
@@ -176,13 +177,13 @@ void Panel::time_section(PanelInput& in) {
   view::SceneClock& clock = in.viewer.clock();
   bool playing = !clock.paused();
   if (ImGui::Checkbox("play (space)", &playing)) clock.set_paused(!playing);
-  remember("play");
+  remember("play", true);
   ImGui::SameLine(kPanelWidth * 0.35f);
   if (ImGui::RadioButton("forwards", !clock.reversed())) clock.set_reversed(false);
-  remember("forwards");
+  remember("forwards", true);
   ImGui::SameLine();
   if (ImGui::RadioButton("backwards (v)", clock.reversed())) clock.set_reversed(true);
-  remember("backwards");
+  remember("backwards", true);
   int exponent = static_cast<int>(std::lround(std::log2(clock.speed())));
   char speed[32];
   std::snprintf(speed, sizeof speed, "x%g", clock.speed());
@@ -224,7 +225,7 @@ void Panel::view_section(PanelInput& in) {
   for (const Switch& s : switches) {
     if (column++ % 2 == 1) ImGui::SameLine(kPanelWidth * 0.5f);
     ImGui::Checkbox(s.shown, s.flag);
-    remember(s.label);
+    remember(s.label, true);
   }
   if (!(o == in.viewer.options())) in.viewer.set_options(o);
 
@@ -234,7 +235,7 @@ void Panel::view_section(PanelInput& in) {
     ImGui::SameLine();
     if (ImGui::RadioButton(view::camera_mode_name(m), in.viewer.mode() == m) && in.viewer.mode() != m)
       in.viewer.set_mode(m);
-    remember(view::camera_mode_name(m));
+    remember(view::camera_mode_name(m), true);
   }
   float fov = in.viewer.fov();
   if (ImGui::SliderFloat("field of view", &fov, view::Viewer::kMinFov, view::Viewer::kMaxFov, "%.0f deg"))
@@ -259,7 +260,7 @@ void Panel::lights_section(PanelInput& in) {
     bool on = (o.lights_off & bit) == 0;
     const std::string label = "light " + std::to_string(i) + ": " + view::light_type_name(light.type);
     if (ImGui::Checkbox(label.c_str(), &on) && bit) o.lights_off = on ? (o.lights_off & ~bit) : (o.lights_off | bit);
-    remember("light " + std::to_string(i));
+    remember("light " + std::to_string(i), true);
     place_after(light.where);
     if (light.type != scene::LightType::kDirectional) ImGui::DragFloat3("position", &light.position.x, 0.1f);
     if (light.type != scene::LightType::kPoint)

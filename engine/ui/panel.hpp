@@ -39,7 +39,9 @@ class Panel {
   std::optional<std::pair<int, int>> control_centre(const std::string& label) const;
 
  private:
-  void remember(const std::string& label);
+  // Records where the last item was drawn; `box_at_left`: aim at its box (a checkbox or radio
+  // button) rather than its middle; tree rows are aimed at their label, not their arrow.
+  void remember(const std::string& label, bool box_at_left = false);
   void scene_section(PanelInput& in);
   void group_node(PanelInput& in, int group, const std::vector<std::vector<int>>& children);
   void time_section(PanelInput& in);

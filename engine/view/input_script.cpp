@@ -56,7 +56,8 @@ ScriptStep event_step(const InputEvent& e, int line) {
 std::vector<ScriptStep> click_steps(int x, int y, int line) {
   return {event_step(InputEvent::mouse_move(x, y), line), frame_step(line),
           event_step(InputEvent::mouse_button(MouseButton::kLeft, true, x, y), line), frame_step(line),
-          event_step(InputEvent::mouse_button(MouseButton::kLeft, false, x, y), line), frame_step(line)};
+          event_step(InputEvent::mouse_button(MouseButton::kLeft, false, x, y), line), frame_step(line),
+          frame_step(line)};
 }
 
 std::vector<ScriptStep> parse_input_script(const std::string& text, const std::string& name) {
@@ -101,6 +102,10 @@ std::vector<ScriptStep> parse_input_script(const std::string& text, const std::s
     } else if (command == "drag") {
       need(4, "x0 y0 x1 y1");
       const int x0 = integer(args[0]), y0 = integer(args[1]), x1 = integer(args[2]), y1 = integer(args[3]);
+      // The pointer gets there first, a frame before the button goes down, as a hand's does: the
+      // panel decides whether it keeps a press from where the pointer was at the last frame.
+      push_event(InputEvent::mouse_move(x0, y0));
+      steps.push_back(frame_step(line));
       push_event(InputEvent::mouse_button(MouseButton::kLeft, true, x0, y0));
       push_event(InputEvent::mouse_move(x1, y1));
       push_event(InputEvent::mouse_button(MouseButton::kLeft, false, x1, y1));

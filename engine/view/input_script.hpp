@@ -24,7 +24,8 @@ std::vector<ScriptStep> parse_input_script(const std::string& text, const std::s
 
 // A left click at window pixel (x, y) as a person makes it, one frame apart: the pointer moves
 // there, a frame is drawn (so the panel knows what is under the pointer), the button goes down,
-// a frame, the button comes up, a frame.
+// a frame, the button comes up, two frames (the panel lets go of the keyboard a frame after the
+// button: ImGui decides what it keeps at the start of each frame).
 std::vector<ScriptStep> click_steps(int x, int y, int line);
 
 }  // namespace cg::view
