@@ -85,6 +85,12 @@ TEST_F(EngineCli, bad_command_lines_exit_2_with_usage) {
   }
 }
 
+TEST_F(EngineCli, headless_frames_never_show_the_panel) {
+  ASSERT_EQ(engine({"scene.xml", "--headless", "--output", "a.png"}).exit_code, 0);
+  ASSERT_EQ(engine({"scene.xml", "--headless", "--output", "b.png", "--no-ui"}).exit_code, 0);
+  EXPECT_EQ(cg::read_image(dir_ + "/a.png").pixels, cg::read_image(dir_ + "/b.png").pixels);
+}
+
 TEST_F(EngineCli, a_bad_value_is_named_with_its_flag) {
   const auto r = engine({"scene.xml", "--headless", "--output", "o.png", "--size", "12by3"});
   EXPECT_NE(r.err.find("--size needs WIDTHxHEIGHT, got \"12by3\""), std::string::npos) << r.err;
@@ -114,7 +120,7 @@ TEST_F(EngineCli, help_and_version) {
   const auto help = engine({"--help"});
   EXPECT_EQ(help.exit_code, 0);
   for (const char* flag : {"--headless", "--output", "--time", "--size", "--frames", "--fps", "--wireframe",
-                           "--axes", "--curves"})
+                           "--axes", "--curves", "--script", "--no-ui"})
     EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
   const auto version = engine({"--version"});
   EXPECT_EQ(version.exit_code, 0);

@@ -86,6 +86,24 @@ TEST_F(LiveReload, a_model_file_renamed_over_changes_the_frame) {
   EXPECT_EQ(differing(shot("after.png"), shot("fresh.png"), kSceneArea), 0);
 }
 
+TEST_F(LiveReload, a_texture_file_renamed_over_changes_the_frame) {
+  const std::string scene = copy_window_scene("planets");
+  const std::string textured =
+      replaced(cg::test::read_text(scene), "<model file=\"sphere.3d\"><color>", "<model file=\"sphere.3d\"><texture file=\"checker.png\"/><color>");
+  cg::test::write_text(scene, textured);
+  cg::Image green;  // the new texture: plain green
+  green.width = green.height = 8;
+  for (int i = 0; i < 64; ++i) green.pixels.insert(green.pixels.end(), {30, 220, 60, 255});
+  cg::write_png(folder_ + "/green.tmp.png", green);
+  auto r = run_editing("advance 0\nscreenshot before.png\nwait-reload 20\nscreenshot after.png\nquit\n",
+                       await("before.png") + "mv green.tmp.png checker.png; ");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_script("scene.xml", "advance 0\nscreenshot fresh.png\nquit\n", {}, "fresh.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(differing(shot("before.png"), shot("after.png"), kSceneArea), 500) << "the checkered sun went green";
+  EXPECT_EQ(differing(shot("after.png"), shot("fresh.png"), kSceneArea), 0);
+}
+
 long error_coloured(const cg::Image& image) {
   long n = 0;
   for (int y = kPanelArea.y0; y < kPanelArea.y1; ++y)
