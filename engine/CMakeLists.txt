@@ -39,6 +39,7 @@ add_library(cg_render STATIC
   render/gpu_texture.cpp
   render/renderer.cpp
   render/readback.cpp
+  render/model_pass.cpp
   render/picking.cpp
   render/highlight.cpp
 )

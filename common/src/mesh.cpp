@@ -54,6 +54,17 @@ void Bounds::add(const glm::vec3& p) {
   }
 }
 
+Bounds transformed(const Bounds& local, const glm::mat4& m) {
+  Bounds out;
+  if (local.empty) return out;
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec3 p((c & 1) ? local.max.x : local.min.x, (c & 2) ? local.max.y : local.min.y,
+                      (c & 4) ? local.max.z : local.min.z);
+    out.add(glm::vec3(m * glm::vec4(p, 1.0f)));
+  }
+  return out;
+}
+
 Bounds bounds_of(const Mesh& mesh) {
   Bounds b;
   for (const Vertex& v : mesh.vertices) b.add(v.position);

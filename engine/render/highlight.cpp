@@ -3,6 +3,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/gl.hpp"
+#include "render/model_pass.hpp"
 
 namespace cg::render {
 
@@ -21,21 +22,7 @@ void draw_highlight(const Renderer& renderer, const anim::Frame& frame, const Vi
   glColor3f(kHighlightColour.r, kHighlightColour.g, kHighlightColour.b);
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixf(glm::value_ptr(view.projection));
-  glMatrixMode(GL_MODELVIEW);
-  const GpuMesh* bound = nullptr;
-  for (std::size_t i : items) {
-    if (i >= frame.items.size()) continue;
-    const anim::DrawItem& item = frame.items[i];
-    glLoadMatrixf(glm::value_ptr(view.view * item.world));
-    const GpuMesh& mesh = renderer.mesh(item.mesh);
-    if (&mesh != bound) mesh.bind(), bound = &mesh;
-    mesh.draw();
-  }
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDisableClientState(GL_NORMAL_ARRAY);
-  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  draw_item_meshes(renderer, frame, view.view, items, nullptr);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
   glDisable(GL_POLYGON_OFFSET_LINE);

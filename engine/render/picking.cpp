@@ -7,6 +7,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/gl.hpp"
+#include "render/model_pass.hpp"
 
 namespace cg::render {
 
@@ -60,34 +61,16 @@ std::optional<std::size_t> pick_item(const Renderer& renderer, const anim::Frame
   glViewport(0, 0, view.width, view.height);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  if (options.cull_back_faces) glEnable(GL_CULL_FACE);
-  else glDisable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CCW);
-  glPolygonMode(GL_FRONT_AND_BACK, options.wireframe ? GL_LINE : GL_FILL);
+  set_raster_state(options);
   for (GLenum off : {GL_LIGHTING, GL_TEXTURE_2D, GL_BLEND, GL_DITHER, GL_FOG}) glDisable(off);
   glShadeModel(GL_FLAT);
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixf(glm::value_ptr(view.projection));
-  glMatrixMode(GL_MODELVIEW);
 
   const std::size_t count = std::min(frame.items.size(), code.capacity());
-  const GpuMesh* bound = nullptr;
-  for (std::size_t i = 0; i < count; ++i) {
-    const anim::DrawItem& item = frame.items[i];
-    code.set_colour(i + 1);
-    glLoadMatrixf(glm::value_ptr(view.view * item.world));
-    const GpuMesh& mesh = renderer.mesh(item.mesh);
-    if (&mesh != bound) mesh.bind(), bound = &mesh;
-    mesh.draw();
-  }
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDisableClientState(GL_NORMAL_ARRAY);
-  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  std::vector<std::size_t> all(count);
+  for (std::size_t i = 0; i < count; ++i) all[i] = i;
+  draw_item_meshes(renderer, frame, view.view, all, [&](std::size_t i) { code.set_colour(i + 1); });
   glShadeModel(GL_SMOOTH);
   glEnable(GL_DITHER);
 

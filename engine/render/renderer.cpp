@@ -2,6 +2,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/model_pass.hpp"
+
 namespace cg::render {
 
 namespace {
@@ -35,13 +37,7 @@ FrameStats Renderer::draw(const anim::Frame& frame, const ViewSetup& view,
   glViewport(0, 0, view.width, view.height);
   glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  if (options.cull_back_faces) glEnable(GL_CULL_FACE);
-  else glDisable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CCW);
-  glPolygonMode(GL_FRONT_AND_BACK, options.wireframe ? GL_LINE : GL_FILL);
+  set_raster_state(options);
 
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixf(glm::value_ptr(view.projection));

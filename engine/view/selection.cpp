@@ -59,13 +59,10 @@ std::optional<glm::vec3> selection_centre(const scene::Scene& scene, const anim:
   Bounds box;
   for (std::size_t i : selected_items(scene, frame, selection)) {
     const anim::DrawItem& item = frame.items[i];
-    const Bounds& b = scene.meshes[item.mesh].bounds;
-    if (b.empty) continue;
-    for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 p((corner & 1) ? b.max.x : b.min.x, (corner & 2) ? b.max.y : b.min.y,
-                        (corner & 4) ? b.max.z : b.min.z);
-      box.add(glm::vec3(item.world * glm::vec4(p, 1.0f)));
-    }
+    const Bounds world = transformed(scene.meshes[item.mesh].bounds, item.world);
+    if (world.empty) continue;
+    box.add(world.min);
+    box.add(world.max);
   }
   if (box.empty) return std::nullopt;
   return box.centre();

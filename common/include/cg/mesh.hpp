@@ -59,5 +59,7 @@ struct Bounds {
   glm::vec3 centre() const { return (min + max) * 0.5f; }
 };
 Bounds bounds_of(const Mesh& mesh);
+// The box around `local`'s eight corners moved by `m` (empty stays empty).
+Bounds transformed(const Bounds& local, const glm::mat4& m);
 
 }  // namespace cg
