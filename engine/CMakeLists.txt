@@ -17,9 +17,15 @@ add_library(cg_engine_core STATIC
   view/fly_camera.cpp
   view/viewer.cpp
   view/input_script.cpp
+  # Scene + animation -> glTF 2.0 (no GL)
+  export/cycle.cpp
+  export/channels.cpp
+  export/node_tree.cpp
+  export/assets_export.cpp
+  export/scene_export.cpp
 )
 target_include_directories(cg_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2)
+target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2 stb)
 
 # cg_render: the only code that calls GL. It names gl* functions directly (render/gl.hpp) and
 # links no GL library itself: each program below links exactly one.
@@ -51,3 +57,6 @@ find_package(X11 REQUIRED)
 add_executable(engine main.cpp cli_options.cpp headless_main.cpp platform/glut_window.cpp
   platform/display_check.cpp)
 target_link_libraries(engine PRIVATE cg_headless_egl GLUT::GLUT GLEW::GLEW OpenGL::GL X11::X11)
+
+# --export FILE.glb|FILE.gltf (export/ does the work, without GL)
+target_sources(engine PRIVATE export_main.cpp)

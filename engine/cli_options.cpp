@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "cg/gltf_mesh_file.hpp"
 #include "cg/text.hpp"
 #include "platform/headless_context.hpp"
 
@@ -29,7 +30,7 @@ int parse_count(const std::string& flag, const std::string& value, int min, int 
 
 EngineOptions parse_engine_options(const std::vector<std::string>& args) {
   EngineOptions o;
-  bool wants_frames = false, wants_fps = false;
+  bool wants_frames = false, wants_fps = false, wants_cycle = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -58,12 +59,17 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
     else if (a == "--no-textures") o.render.textures = false;
     else if (a == "--no-cull") o.render.cull_back_faces = false;
     else if (a == "--script") o.script = value();
+    else if (a == "--export") o.export_path = value();
+    else if (a == "--export-cycle") o.export_cycle = parse_number(a, value(), 0.001, 1e6), wants_cycle = true;
     else if (a.size() > 1 && a[0] == '-') throw ArgumentError("unknown option " + a);
     else if (o.scene_file.empty()) o.scene_file = a;
     else throw ArgumentError("only one scene file, got " + quoted(o.scene_file) + " and " + quoted(a));
   }
   if (o.help || o.version) return o;
   if (o.scene_file.empty()) throw ArgumentError("missing scene file");
+  if (!o.export_path.empty() && !gltf::is_gltf_path(o.export_path))
+    throw ArgumentError("--export needs a FILE.glb or FILE.gltf, got " + quoted(o.export_path));
+  if (wants_cycle && o.export_path.empty()) throw ArgumentError("--export-cycle is for --export");
   if (o.headless && o.output.empty()) throw ArgumentError("--headless needs --output FILE.png");
   if (!o.headless && !o.output.empty()) throw ArgumentError("--output is for --headless");
   if (!o.headless && (wants_frames || wants_fps))
@@ -96,6 +102,10 @@ std::string engine_usage() {
          "  --no-textures     ignore the scene's textures\n"
          "  --no-cull         draw back faces too\n"
          "  --script FILE     window: replay the input script FILE (see docs/engine.md)\n"
+         "  --export FILE.glb|FILE.gltf   write the scene as glTF 2.0 (no window; no display\n"
+         "                    needed): nodes, meshes, materials, textures, lights, camera and\n"
+         "                    the animation over the scene's common cycle (docs/formats.md)\n"
+         "  --export-cycle S  the exported animation's length in seconds (default: the common cycle)\n"
          "  --help, --version\n";
 }
 

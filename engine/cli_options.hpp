@@ -4,6 +4,7 @@
 //   engine SCENE.xml --headless --output out.png      one frame offscreen
 //     [--time T] [--size WxH] [--frames N --fps F] [--wireframe] [--axes] [--curves]
 //     [--no-lighting] [--no-textures] [--no-cull]
+//   engine SCENE.xml --export out.glb [--export-cycle S]   the scene as glTF 2.0
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,6 +29,11 @@ struct EngineOptions {
 
   // Window only: replay this input script (docs/engine.md) instead of waiting for a person.
   std::string script;
+
+  // --export FILE.glb|FILE.gltf: write the scene as glTF 2.0 (no window; with --headless, the
+  // frames too). --export-cycle S: the animation's length (0: the scene's common cycle).
+  std::string export_path;
+  double export_cycle = 0.0;
 };
 
 class ArgumentError : public std::runtime_error {

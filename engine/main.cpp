@@ -9,6 +9,7 @@
 #include "cg/error.hpp"
 #include "cg/version.hpp"
 #include "cli_options.hpp"
+#include "export_main.hpp"
 #include "headless_main.hpp"
 #include "platform/display_check.hpp"
 #include "scene/scene.hpp"
@@ -36,6 +37,10 @@ int main(int argc, char** argv) {
   try {
     cg::scene::Scene scene = cg::scene::load_scene(options.scene_file);
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    if (!options.export_path.empty()) {
+      const int status = run_export(scene, options);
+      if (status != 0 || !options.headless) return status;
+    }
     if (!options.headless && !cg::platform::display_available()) {
       std::fprintf(stderr,
                    "engine: no display to open a window on (DISPLAY=%s); use --headless --output "

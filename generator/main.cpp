@@ -35,7 +35,8 @@ void print_usage(std::FILE* to) {
     }
   }
   std::fprintf(to,
-               "\noutput: the file's name picks the format: *.obj writes Wavefront OBJ; otherwise\n"
+               "\noutput: the file's name picks the format: *.obj writes Wavefront OBJ; *.glb writes\n"
+               "  glTF 2.0 binary, *.gltf glTF JSON with its .bin beside it; otherwise\n"
                "  the project's .3d text format (a triangle list). --indexed writes the indexed\n"
                "  form (shared vertices + indices) to <file>.indexed; patch output is always\n"
                "  indexed. Formats: docs/formats.md.\n"
@@ -121,6 +122,7 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(vertices),
                 static_cast<unsigned long long>(mesh.triangle_count()),
                 format == cg::ModelFormat::kObj       ? "OBJ"
+                : format == cg::ModelFormat::kGltf    ? "glTF"
                 : format == cg::ModelFormat::kIndexed ? "indexed"
                                                       : "triangle list",
                 human_bytes(static_cast<double>(bytes)).c_str());

@@ -4,6 +4,7 @@
 #include <future>
 #include <thread>
 
+#include "cg/gltf_mesh_file.hpp"
 #include "cg/model_io.hpp"
 #include "cg/output_file.hpp"
 #include "cg/text.hpp"
@@ -134,11 +135,13 @@ void write_obj(OutputFile& out, const Mesh& mesh) {
 
 ModelFormat format_for_path(std::string_view path, bool indexed) {
   if (ends_with(path, ".obj")) return ModelFormat::kObj;
+  if (ends_with(path, ".glb") || ends_with(path, ".gltf")) return ModelFormat::kGltf;
   if (indexed || ends_with(path, ".indexed")) return ModelFormat::kIndexed;
   return ModelFormat::kTriangles;
 }
 
 std::uint64_t write_model_file(const std::string& path, const Mesh& mesh, ModelFormat format) {
+  if (format == ModelFormat::kGltf) return gltf::write_mesh_file(path, mesh);
   OutputFile out(path);
   switch (format) {
     case ModelFormat::kTriangles:
@@ -152,6 +155,8 @@ std::uint64_t write_model_file(const std::string& path, const Mesh& mesh, ModelF
     case ModelFormat::kObj:
       write_obj(out, mesh);
       break;
+    case ModelFormat::kGltf:
+      break;  // written above, by its own writer
   }
   const auto bytes = out.bytes_written();
   out.commit();

@@ -13,10 +13,11 @@ enum class ModelFormat {
   kTriangles,  // "#cg3d ... layout=triangles"
   kIndexed,    // "#cg3d ... layout=indexed"
   kObj,        // Wavefront OBJ with v / vt / vn / f
+  kGltf,       // glTF 2.0: .glb (one binary file) or .gltf (JSON + .bin beside it); cg/gltf.hpp
 };
 
-// The format a path asks for: ".obj" => OBJ, else triangles (indexed when `indexed` is set or the
-// name ends in ".indexed").
+// The format a path asks for: ".obj" => OBJ, ".glb" or ".gltf" => glTF, else triangles (indexed
+// when `indexed` is set or the name ends in ".indexed").
 ModelFormat format_for_path(std::string_view path, bool indexed);
 
 // Writes `mesh` atomically (temporary + rename). A triangle-list mesh written as kIndexed is

@@ -1,0 +1,218 @@
+#include "export/scene_export.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/quaternion.hpp>
+
+#include "anim/evaluate.hpp"
+#include "cg/error.hpp"
+#include "cg/version.hpp"
+#include "export/assets_export.hpp"
+#include "export/channels.hpp"
+#include "export/cycle.hpp"
+#include "export/node_tree.hpp"
+
+namespace cg::gltf_export {
+
+namespace {
+
+using gltf::Json;
+
+constexpr double kPi = 3.14159265358979323846;
+// Keys an export may write in all (about 20 bytes each); past this the user is asked for a
+// shorter cycle rather than given a file of hundreds of megabytes.
+constexpr double kMaxKeys = 8e6;
+
+Json quat_json(const glm::quat& q) { return gltf::vec(glm::vec4(q.x, q.y, q.z, q.w)); }
+
+// The camera as the engine sets it up (render/view_setup.cpp): gluLookAt and gluPerspective.
+int add_camera(gltf::Document& doc, const scene::Scene& scene) {
+  const scene::Camera& c = scene.camera;
+  const float aspect = static_cast<float>(std::max(scene.window.width, 1)) /
+                       static_cast<float>(std::max(scene.window.height, 1));
+  const int camera = doc.push("cameras", {{"name", "scene camera"},
+                                          {"type", "perspective"},
+                                          {"perspective",
+                                           {{"aspectRatio", gltf::number(aspect)},
+                                            {"yfov", gltf::number(glm::radians(c.fov_degrees))},
+                                            {"znear", gltf::number(c.near_plane)},
+                                            {"zfar", gltf::number(c.far_plane)}}}});
+  // A glTF camera looks down its local -Z with +Y up: the inverse of the view matrix places it.
+  const glm::mat4 world = glm::inverse(glm::lookAt(c.position, c.look_at, c.up));
+  return doc.push("nodes", {{"name", "scene camera"},
+                            {"camera", camera},
+                            {"translation", gltf::vec(c.position)},
+                            {"rotation", quat_json(glm::normalize(glm::quat_cast(glm::mat3(world))))}});
+}
+
+// The median distance from `from` to the centres of what is drawn at t = 0 (1 when nothing is).
+float median_distance(const scene::Scene& scene, const glm::vec3& from) {
+  std::vector<float> d;
+  for (const anim::DrawItem& item : anim::evaluate(scene, 0.0).items) {
+    const Bounds& b = scene.meshes[item.mesh].bounds;
+    if (!b.empty) d.push_back(glm::length(glm::vec3(item.world * glm::vec4(b.centre(), 1.0f)) - from));
+  }
+  if (d.empty()) return 1.0f;
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  const float m = d[d.size() / 2];
+  return m > 1e-6f ? m : 1.0f;
+}
+
+// KHR_lights_punctual lights, one node each (docs/formats.md, "Lights"). GL's lights do not fade
+// with distance, glTF's fall off with its square: a point or spot light gets the intensity that
+// matches the engine at the median distance of the models from it. With glTF's Lambert BRDF
+// (colour / pi), pi lux reflect a surface's colour times n.l, as GL's unit light does.
+std::vector<int> add_lights(gltf::Document& doc, const scene::Scene& scene) {
+  std::vector<int> nodes;
+  if (scene.lights.empty()) return nodes;
+  Json lights = Json::array();
+  const glm::vec3 minus_z(0.0f, 0.0f, -1.0f);
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const scene::Light& l = scene.lights[i];
+    Json light = {{"color", gltf::vec(glm::clamp(l.diffuse, glm::vec3(0.0f), glm::vec3(1.0f)))}};
+    Json node = Json::object();
+    const std::string what = l.type == scene::LightType::kPoint         ? "point"
+                             : l.type == scene::LightType::kDirectional ? "directional"
+                                                                        : "spot";
+    node["name"] = what + " light " + std::to_string(i);
+    light["name"] = node["name"];
+    light["type"] = what;
+    float intensity = static_cast<float>(kPi);
+    glm::vec3 shines = -l.direction;  // directional: the file says where the light is
+    if (l.type != scene::LightType::kDirectional) {
+      node["translation"] = gltf::vec(l.position);
+      const float d = median_distance(scene, l.position);
+      intensity *= d * d;
+      shines = l.direction;
+    }
+    light["intensity"] = gltf::number(intensity);
+    if (l.type == scene::LightType::kSpot) {
+      const float outer = glm::radians(std::clamp(l.cutoff_degrees, 0.01f, 90.0f));
+      light["spot"] = {{"innerConeAngle", gltf::number(0.98f * outer)}, {"outerConeAngle", gltf::number(outer)}};
+    }
+    if (l.type != scene::LightType::kPoint && glm::length(shines) > 0.0f) {
+      const glm::quat r = glm::rotation(minus_z, glm::normalize(shines));
+      if (r != glm::quat(1.0f, 0.0f, 0.0f, 0.0f)) node["rotation"] = quat_json(glm::normalize(r));
+    }
+    light["extras"] = {{"cg_fixed_function", {{"specular", gltf::vec(l.specular)}, {"attenuation", "none"}}}};
+    lights.push_back(std::move(light));
+    node["extensions"] = {{"KHR_lights_punctual", {{"light", i}}}};
+    nodes.push_back(doc.push("nodes", std::move(node)));
+  }
+  doc.json["extensions"]["KHR_lights_punctual"] = {{"lights", std::move(lights)}};
+  doc.use_extension("KHR_lights_punctual");
+  return nodes;
+}
+
+double period_of(const scene::Transform& t) {
+  if (const auto* spin = std::get_if<scene::TimedRotate>(&t.op)) return spin->period;
+  return std::get<scene::TimedTranslate>(t.op).period;
+}
+
+Cycle choose_cycle(const std::vector<AnimatedNode>& animated, const ExportOptions& options) {
+  std::vector<double> periods;
+  for (const AnimatedNode& a : animated) periods.push_back(period_of(*a.transform));
+  if (options.cycle <= 0.0) return common_cycle(periods, options.max_common_cycle);
+  Cycle c;
+  c.seconds = options.cycle;
+  std::size_t misfits = 0;
+  for (double p : periods) {
+    const double laps = options.cycle / p;
+    if (std::abs(laps - std::round(laps)) > 1e-9 * std::max(laps, 1.0) || laps < 0.5) ++misfits;
+  }
+  c.common = misfits == 0;
+  if (!c.common)
+    c.note = "with the cycle set to " + std::to_string(options.cycle) + " s, " + std::to_string(misfits) + " of " +
+             std::to_string(periods.size()) + " motions jump back to their start at each repeat";
+  return c;
+}
+
+void add_animation(gltf::Document& doc, const scene::Scene& scene, const NodeTree& tree, const ExportOptions& options,
+                   ExportSummary& summary) {
+  if (tree.animated.empty()) return;
+  const Cycle cycle = choose_cycle(tree.animated, options);
+  summary.cycle = cycle.seconds;
+  summary.seamless = cycle.common;
+  summary.cycle_note = cycle.note;
+  double estimate = 0.0;
+  for (const AnimatedNode& a : tree.animated) {
+    const auto* path = std::get_if<scene::TimedTranslate>(&a.transform->op);
+    const double per_lap = path ? static_cast<double>(path->points.size()) * (path->align ? 9.0 : 1.0) : 4.0;
+    estimate += per_lap * cycle.seconds / period_of(*a.transform);
+  }
+  if (estimate > kMaxKeys)
+    throw UserError(SourcePos{scene.file, 0}, "the animation over its cycle of " + std::to_string(cycle.seconds) + " s would need about " +
+                    std::to_string(static_cast<long long>(estimate)) +
+                    " keys; give a shorter cycle with --export-cycle SECONDS");
+
+  SamplingOptions sampling;
+  sampling.cycle = cycle.seconds;
+  sampling.position_tolerance = options.position_tolerance;
+  sampling.angle_tolerance_degrees = options.angle_tolerance_degrees;
+  Json channels = Json::array(), samplers = Json::array();
+  std::map<std::vector<float>, int> inputs;  // channels with the same key times share them
+  for (const AnimatedNode& a : tree.animated) {
+    for (const Channel& c : sample_transform(*a.transform, sampling)) {
+      auto input = inputs.find(c.times);
+      if (input == inputs.end())
+        input = inputs.emplace(c.times, doc.add_floats(c.times.data(), c.times.size(), 1, 0, true)).first;
+      const bool rotation = c.path == Channel::Path::kRotation;
+      const int components = rotation ? 4 : 3;
+      const int output = doc.add_floats(c.values.data(), c.values.size() / static_cast<std::size_t>(components),
+                                        components, 0, false);
+      samplers.push_back({{"input", input->second},
+                          {"output", output},
+                          {"interpolation",
+                           c.interpolation == Channel::Interpolation::kCubicSpline ? "CUBICSPLINE" : "LINEAR"}});
+      channels.push_back({{"sampler", samplers.size() - 1},
+                          {"target", {{"node", a.node}, {"path", rotation ? "rotation" : "translation"}}}});
+      summary.keys += c.times.size();
+      if (rotation) {
+        summary.worst_angle_error_degrees = std::max(summary.worst_angle_error_degrees, c.error);
+      } else {
+        summary.worst_position_error = std::max(summary.worst_position_error, c.error);
+        summary.worst_relative_position_error =
+            std::max(summary.worst_relative_position_error, c.size > 0 ? c.error / c.size : 0.0);
+      }
+    }
+  }
+  summary.channels = channels.size();
+  doc.push("animations", {{"name", "scene"}, {"channels", std::move(channels)}, {"samplers", std::move(samplers)}});
+}
+
+}  // namespace
+
+gltf::Document build_document(const scene::Scene& scene, const ExportOptions& options, ExportSummary& summary) {
+  gltf::Document doc(std::string("cg-toolchain engine ") + kVersion);
+  AssetExporter assets(doc, scene, scene.lights.empty());
+  const NodeTree tree = add_group_nodes(doc, scene, [&](const scene::Model& m) { return assets.mesh_for(m); });
+  Json roots = Json::array();
+  for (int r : tree.roots) roots.push_back(r);
+  roots.push_back(add_camera(doc, scene));
+  const std::vector<int> lights = add_lights(doc, scene);
+  for (int l : lights) roots.push_back(l);
+  const std::string name = std::filesystem::path(scene.file).filename().string();
+  doc.json["scene"] = doc.push("scenes", {{"name", name}, {"nodes", std::move(roots)}});
+  add_animation(doc, scene, tree, options, summary);
+  summary.nodes = doc.json["nodes"].size();
+  summary.meshes = assets.meshes();
+  summary.materials = assets.materials();
+  summary.textures = assets.textures();
+  summary.lights = lights.size();
+  summary.warnings = assets.warnings();
+  return doc;
+}
+
+ExportSummary write_scene(const scene::Scene& scene, const std::string& path, const ExportOptions& options) {
+  ExportSummary summary;
+  const gltf::Document doc = build_document(scene, options, summary);
+  summary.files = gltf::write_gltf(doc, path);
+  return summary;
+}
+
+}  // namespace cg::gltf_export

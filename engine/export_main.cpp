@@ -1,0 +1,54 @@
+#include "export_main.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "export/scene_export.hpp"
+
+namespace cg::engine {
+
+namespace {
+
+std::string human_bytes(double bytes) {
+  char buf[32];
+  if (bytes >= 1 << 20) std::snprintf(buf, sizeof buf, "%.1f MiB", bytes / (1 << 20));
+  else if (bytes >= 1 << 10) std::snprintf(buf, sizeof buf, "%.1f KiB", bytes / (1 << 10));
+  else std::snprintf(buf, sizeof buf, "%.0f bytes", bytes);
+  return buf;
+}
+
+std::string count(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+}  // namespace
+
+int run_export(const scene::Scene& scene, const EngineOptions& options) {
+  gltf_export::ExportOptions export_options;
+  export_options.cycle = options.export_cycle;
+  const gltf_export::ExportSummary s = gltf_export::write_scene(scene, options.export_path, export_options);
+  for (const std::string& w : s.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+  double bytes = 0;
+  std::string beside;
+  for (std::size_t i = 0; i < s.files.size(); ++i) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(s.files[i], ec);
+    if (!ec) bytes += static_cast<double>(size);
+    if (i > 0) beside += (i > 1 ? ", " : " with ") + s.files[i];
+  }
+  std::printf("wrote %s%s (%s): %s, %s, %s, %s, %s, 1 camera\n", s.files[0].c_str(), beside.c_str(),
+              human_bytes(bytes).c_str(), count(s.nodes, "node", "nodes").c_str(),
+              count(s.meshes, "mesh", "meshes").c_str(), count(s.materials, "material", "materials").c_str(),
+              count(s.textures, "texture", "textures").c_str(), count(s.lights, "light", "lights").c_str());
+  if (s.channels > 0) {
+    std::printf("animation: %s, %zu keys, repeating every %g s%s; largest deviation from the engine "
+                "between keys: %.3g units (%.2g of the path's size), %.3g degrees\n",
+                count(s.channels, "channel", "channels").c_str(), s.keys, s.cycle,
+                s.seamless ? " (the common cycle: seamless)" : "", s.worst_position_error,
+                s.worst_relative_position_error, s.worst_angle_error_degrees);
+    if (!s.seamless) std::printf("animation: %s\n", s.cycle_note.c_str());
+  }
+  return 0;
+}
+
+}  // namespace cg::engine
