@@ -23,3 +23,18 @@ find_package(Threads REQUIRED)
 target_link_libraries(cg_common PUBLIC cg_glm Threads::Threads PRIVATE stb)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(cg_common PUBLIC nlohmann_json::nlohmann_json)
+
+# cg_import: model files of other tools (glTF with tinygltf, PLY/STL/OBJ with assimp), for the
+# engine's <model file>. Not linked by the generator.
+find_package(assimp REQUIRED)
+add_library(cg_import STATIC
+  src/import/import.cpp
+  src/import/import_parts.cpp
+  src/import/gltf_import.cpp
+  src/import/tinygltf_impl.cpp
+  src/import/assimp_import.cpp
+  src/import/ply_check.cpp
+)
+target_link_libraries(cg_import PUBLIC cg_common PRIVATE assimp::assimp stb)
+# tinygltf's own code is not the project's: its warnings are not ours to fix.
+set_source_files_properties(src/import/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")

@@ -25,7 +25,7 @@ add_library(cg_engine_core STATIC
   export/scene_export.cpp
 )
 target_include_directories(cg_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2 stb)
+target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2 stb cg_import)
 
 # cg_render: the only code that calls GL. It names gl* functions directly (render/gl.hpp) and
 # links no GL library itself: each program below links exactly one.

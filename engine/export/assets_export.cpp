@@ -89,7 +89,7 @@ int AssetExporter::material_for(const scene::Model& model) {
   const auto found = std::find(materials_.begin(), materials_.end(), key);
   if (found != materials_.end()) return static_cast<int>(found - materials_.begin());
   const scene::Material& m = model.material;
-  gltf::FixedMaterial fixed{m.diffuse, m.ambient, m.specular, m.emissive, m.shininess, model.has_color};
+  FixedMaterial fixed{m.diffuse, m.ambient, m.specular, m.emissive, m.shininess, model.has_color};
   const int texture = texture_for(model.texture);
   // Unlit, the engine draws white, or the model's colour when it names one and has no texture.
   const glm::vec3 unlit_colour = model.texture >= 0 || !model.has_color ? glm::vec3(1.0f) : m.diffuse;

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "cg/image.hpp"
+#include "cg/import.hpp"
 #include "cg/model_io.hpp"
 #include "cg/text.hpp"
 
@@ -94,6 +95,72 @@ std::size_t AssetResolver::mesh(const std::string& name, const SourcePos& where)
 int AssetResolver::texture(const std::string& name, const SourcePos& where) {
   return static_cast<int>(resolve(name, where, false, textures_, scene_.textures,
                                   [](TextureAsset& asset) { asset.image = read_image(asset.path); }));
+}
+
+std::vector<AssetResolver::ModelPart> AssetResolver::model_parts(const std::string& name, const SourcePos& where) {
+  if (const auto it = imports_.by_name.find(name); it != imports_.by_name.end()) return imported_[it->second];
+  const Found found = find(name, true, where);
+  const std::optional<import::Format> format = import::format_for_path(found.path);
+  if (!format) {
+    ModelPart only;
+    only.mesh = mesh(name, where);
+    return {only};
+  }
+  if (const auto it = imports_.by_canonical.find(found.canonical); it != imports_.by_canonical.end()) {
+    imports_.by_name.emplace(name, it->second);
+    return imported_[it->second];
+  }
+  std::vector<ModelPart> parts;
+  if (!options_.read_assets) {
+    scene_.meshes.push_back(MeshAsset{found.path, {}, {}});
+    parts.emplace_back().mesh = scene_.meshes.size() - 1;
+  } else {
+    import::Model model;
+    try {
+      model = import::read_model(found.path, *format);
+    } catch (const UserError& e) {
+      throw UserError(where, "model " + cg::quoted(name) + ": " + e.what());
+    }
+    for (const std::string& w : model.warnings) scene_.warnings.push_back(where.str() + ": " + w);
+    std::vector<int> textures;  // per imported texture: its index in Scene::textures, or -1
+    for (import::Texture& t : model.textures) {
+      if (t.file.empty()) {
+        scene_.textures.push_back(TextureAsset{t.name, std::move(t.image)});
+        textures.push_back(static_cast<int>(scene_.textures.size() - 1));
+        continue;
+      }
+      std::error_code ec;
+      if (!fs::is_regular_file(t.file, ec)) {
+        scene_.warnings.push_back(where.str() + ": warning: model " + cg::quoted(name) + " names the texture " +
+                                  cg::quoted(t.file) + ", which does not exist; drawn without it");
+        textures.push_back(-1);
+        continue;
+      }
+      textures.push_back(texture(fs::absolute(t.file, ec).string(), where));
+    }
+    for (std::size_t k = 0; k < model.parts.size(); ++k) {
+      import::Part& part = model.parts[k];
+      MeshAsset asset;
+      asset.path = model.parts.size() > 1 ? found.path + "#" + std::to_string(k) : found.path;
+      asset.bounds = bounds_of(part.mesh);
+      asset.mesh = std::move(part.mesh);
+      scene_.meshes.push_back(std::move(asset));
+      ModelPart p;
+      p.mesh = scene_.meshes.size() - 1;
+      if (part.material >= 0) {
+        const import::Material& m = model.materials[static_cast<std::size_t>(part.material)];
+        p.material = Material{m.colour.diffuse, m.colour.ambient, m.colour.specular, m.colour.emissive,
+                              m.colour.shininess};
+        p.colour_given = m.colour.colour_given;
+        if (m.texture >= 0) p.texture = textures[static_cast<std::size_t>(m.texture)];
+      }
+      parts.push_back(p);
+    }
+  }
+  imported_.push_back(parts);
+  imports_.by_canonical.emplace(found.canonical, imported_.size() - 1);
+  imports_.by_name.emplace(name, imported_.size() - 1);
+  return parts;
 }
 
 }  // namespace cg::scene

@@ -6,6 +6,7 @@
 // Windows backslashes is also tried with slashes. An absolute name is looked for only where it
 // says. Each distinct file (by canonical path) is read once and gets one entry in
 // Scene::meshes / Scene::textures, however many models name it, under whatever spelling.
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -26,6 +27,19 @@ class AssetResolver {
   std::size_t mesh(const std::string& name, const SourcePos& where);
   // The same for textures (read with cg::read_image).
   int texture(const std::string& name, const SourcePos& where);
+
+  // What one model file draws: for the project's formats, its one mesh (as mesh() gives it);
+  // for the files cg/import.hpp reads (by extension: .glb .gltf .ply .stl .obj), one part per
+  // material of the file, each with its own entry in Scene::meshes and the file's material and
+  // texture (embedded images become Scene::textures of their own; image files are read as
+  // texture() reads them, and one that is missing is a warning). Read once per file.
+  struct ModelPart {
+    std::size_t mesh = 0;
+    int texture = -1;
+    std::optional<Material> material;  // none: the file gives none
+    bool colour_given = true;
+  };
+  std::vector<ModelPart> model_parts(const std::string& name, const SourcePos& where);
 
  private:
   struct Found {
@@ -51,6 +65,8 @@ class AssetResolver {
   Scene& scene_;
   Cache meshes_;
   Cache textures_;
+  std::vector<std::vector<ModelPart>> imported_;  // indexed like the Cache entries below
+  Cache imports_;
 };
 
 }  // namespace cg::scene

@@ -27,6 +27,9 @@ bool read_transform(const tinyxml2::XMLElement& e, const LoadContext& ctx, std::
 
 // A <model>: its file (loaded through `assets`), texture and material, from <color>/<texture>
 // children (world dialects) or attributes (old dialect); both forms are accepted everywhere.
-Model read_model(const tinyxml2::XMLElement& e, const LoadContext& ctx, AssetResolver& assets);
+// Appended to `out` as one Model, or one per part of an imported file (cg/import.hpp): each part
+// drawn with the file's own material and texture unless the element gives its own.
+void read_model(const tinyxml2::XMLElement& e, const LoadContext& ctx, AssetResolver& assets,
+                std::vector<Model>& out);
 
 }  // namespace cg::scene

@@ -46,13 +46,13 @@ class TreeReader {
       Attributes(e, ctx_).warn_unknown();
       for (const XMLElement* m = e.FirstChildElement(); m; m = m->NextSiblingElement()) {
         if (is(*m, "model")) {
-          scene_.groups[index].models.push_back(read_model(*m, ctx_, assets_));
+          read_model(*m, ctx_, assets_, scene_.groups[index].models);
         } else {
           ctx_.unknown_element(*m);
         }
       }
     } else if (is(e, "model")) {
-      scene_.groups[index].models.push_back(read_model(e, ctx_, assets_));
+      read_model(e, ctx_, assets_, scene_.groups[index].models);
     } else if (is(e, "group")) {
       group(e, static_cast<int>(index));
     } else {

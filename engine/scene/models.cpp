@@ -85,12 +85,14 @@ bool read_attr_colour(Attributes& a, const LoadContext& ctx, std::initializer_li
 
 }  // namespace
 
-Model read_model(const tinyxml2::XMLElement& e, const LoadContext& ctx, AssetResolver& assets) {
+void read_model(const tinyxml2::XMLElement& e, const LoadContext& ctx, AssetResolver& assets,
+                std::vector<Model>& out) {
   Attributes a(e, ctx);
   Model model;
   model.where = ctx.at(e);
   model.file = a.required_text({"file"});
-  model.mesh = assets.mesh(model.file, model.where);
+  const std::vector<AssetResolver::ModelPart> parts = assets.model_parts(model.file, model.where);
+  model.mesh = parts.front().mesh;
   if (const std::optional<std::string> texture = a.text({"texture"}))
     model.texture = assets.texture(*texture, model.where);
 
@@ -120,7 +122,13 @@ Model read_model(const tinyxml2::XMLElement& e, const LoadContext& ctx, AssetRes
     }
   }
   model.has_color = colour;
-  return model;
+  for (const AssetResolver::ModelPart& part : parts) {
+    Model m = model;
+    m.mesh = part.mesh;
+    if (!colour && part.material) m.material = *part.material, m.has_color = part.colour_given;
+    if (m.texture < 0) m.texture = part.texture;
+    out.push_back(std::move(m));
+  }
 }
 
 }  // namespace cg::scene

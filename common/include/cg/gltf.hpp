@@ -14,6 +14,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cg/fixed_material.hpp"
 #include "cg/mesh.hpp"
 
 namespace cg::gltf {
@@ -83,19 +84,6 @@ struct MeshAccessors {
 // `force_texcoord` writes texture coordinates even for a mesh without them (all (0, 0), as GL's
 // default drew it), for meshes a textured material uses.
 MeshAccessors add_mesh(Document& doc, const Mesh& mesh, bool force_texcoord = false);
-
-// The course's fixed-function material (colours in [0, 1], shininess 0..128).
-struct FixedMaterial {
-  glm::vec3 diffuse{200.0f / 255.0f};
-  glm::vec3 ambient{50.0f / 255.0f};
-  glm::vec3 specular{0.0f};
-  glm::vec3 emissive{0.0f};
-  float shininess = 0.0f;
-  // false: the scene gave no colour (the engine draws such a model white when unlit).
-  bool colour_given = true;
-
-  bool operator==(const FixedMaterial&) const = default;
-};
 
 // The metallic-roughness material for `m` (docs/formats.md states the mapping): base colour =
 // diffuse, emissive = emissive, metallic 0, roughness from specular and shininess; the exact

@@ -1,0 +1,73 @@
+// Which importer reads which file (cg/import.hpp).
+#include "cg/import.hpp"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "cg/error.hpp"
+#include "cg/text.hpp"
+#include "import_parts.hpp"
+
+namespace cg::import {
+
+namespace {
+
+// Largest model file read: the glTF reader's limit (it counts bytes in 32 bits), for all.
+constexpr std::uint64_t kMaxFileBytes = 0x7fffffffu;
+
+bool has_suffix(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() && iequals(std::string_view(s).substr(s.size() - suffix.size()), suffix);
+}
+
+bool starts_with_glb_magic(std::span<const std::uint8_t> b) {
+  return b.size() >= 4 && std::memcmp(b.data(), "glTF", 4) == 0;
+}
+
+}  // namespace
+
+std::optional<Format> format_for_path(const std::string& path) {
+  if (has_suffix(path, ".glb")) return Format::kGlb;
+  if (has_suffix(path, ".gltf")) return Format::kGltf;
+  if (has_suffix(path, ".ply")) return Format::kPly;
+  if (has_suffix(path, ".stl")) return Format::kStl;
+  if (has_suffix(path, ".obj")) return Format::kObj;
+  return std::nullopt;
+}
+
+Model parse_model(std::span<const std::uint8_t> bytes, Format format, const std::string& name) {
+  if (bytes.empty()) detail::fail(name, "model file is empty");
+  switch (format) {
+    case Format::kGlb:
+      if (!starts_with_glb_magic(bytes))
+        detail::fail(name, "not a glTF binary (a .glb starts with \"glTF\")");
+      return detail::read_gltf(bytes, true, name);
+    case Format::kGltf:
+      // A .glb under a .gltf name is still read.
+      return detail::read_gltf(bytes, starts_with_glb_magic(bytes), name);
+    default:
+      return detail::read_with_assimp(bytes, format, name);
+  }
+}
+
+Model read_model(const std::string& path, Format format) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw UserError(SourcePos{path, 0}, std::string("cannot open: ") + std::strerror(errno));
+  struct Closer {
+    std::FILE* f;
+    ~Closer() { std::fclose(f); }
+  } closer{f};
+  struct stat info {};
+  if (fstat(fileno(f), &info) != 0 || !S_ISREG(info.st_mode))
+    throw UserError(SourcePos{path, 0}, "cannot read (is it a folder?)");
+  if (static_cast<std::uint64_t>(info.st_size) > kMaxFileBytes)
+    throw UserError(SourcePos{path, 0}, "larger than 2 GiB, the most a model file may be");
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(info.st_size));
+  if (!bytes.empty() && std::fread(bytes.data(), 1, bytes.size(), f) != bytes.size())
+    throw UserError(SourcePos{path, 0}, std::string("read failed: ") + std::strerror(errno));
+  return parse_model(bytes, format, path);
+}
+
+}  // namespace cg::import

@@ -1,0 +1,186 @@
+// The structure of a PLY file, checked before assimp reads it: the header parses, and the body
+// holds exactly the elements the header promises (binary: every value and list within the file;
+// text: every value a number, every list as long as its count), without allocating per element.
+#include "ply_check.hpp"
+
+#include <cstring>
+#include <string_view>
+#include <vector>
+
+#include "cg/text.hpp"
+#include "import_parts.hpp"
+
+namespace cg::import::detail {
+
+namespace {
+
+struct Property {
+  int size = 0;        // bytes of the value (binary); for a list, of each item
+  int count_size = 0;  // a list's count type in bytes; 0 for a scalar
+  bool count_signed = false;
+};
+
+struct Element {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<Property> properties;
+};
+
+int type_size(std::string_view t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
+  if (t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+std::vector<std::string_view> words(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    std::size_t j = i;
+    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
+    if (j > i) out.push_back(line.substr(i, j - i));
+    i = j;
+  }
+  return out;
+}
+
+// A binary list count, as the file stores it.
+std::uint64_t read_count(const std::uint8_t* p, int size, bool is_signed, bool big_endian, bool& negative) {
+  std::uint64_t v = 0;
+  for (int i = 0; i < size; ++i) {
+    const int byte = big_endian ? i : size - 1 - i;
+    v = (v << 8) | p[byte];
+  }
+  negative = is_signed && size > 0 && (v >> (8 * size - 1)) != 0;
+  return v;
+}
+
+}  // namespace
+
+void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
+  const std::string_view all(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  if (all.substr(0, 3) != "ply" || all.size() < 4 || (all[3] != '\n' && all[3] != '\r'))
+    fail(name, "not a PLY file (it does not start with \"ply\")");
+  const std::size_t end = all.find("end_header");
+  if (end == std::string_view::npos || end > (1u << 20)) fail(name, "PLY header has no end_header line");
+  std::size_t body = all.find('\n', end);
+  if (body == std::string_view::npos) fail(name, "PLY file ends right after its header");
+  ++body;
+
+  enum { kAscii, kLittle, kBig } format = kAscii;
+  bool have_format = false;
+  std::vector<Element> elements;
+  std::size_t line_start = all.find('\n') + 1;
+  int line_number = 1;
+  while (line_start < end) {
+    ++line_number;
+    std::size_t line_end = all.find('\n', line_start);
+    const std::string_view line = all.substr(line_start, line_end - line_start);
+    line_start = line_end + 1;
+    const std::vector<std::string_view> w = words(line);
+    auto bad = [&](const std::string& why) { fail(name + ":" + std::to_string(line_number), why); };
+    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+    if (w[0] == "format") {
+      if (w.size() < 2) bad("format needs ascii, binary_little_endian or binary_big_endian");
+      if (w[1] == "ascii") format = kAscii;
+      else if (w[1] == "binary_little_endian") format = kLittle;
+      else if (w[1] == "binary_big_endian") format = kBig;
+      else bad("unknown PLY format " + quoted(w[1]));
+      have_format = true;
+    } else if (w[0] == "element") {
+      if (w.size() != 3) bad("element needs a name and a count");
+      const auto count = parse_int(w[2]);
+      if (!count || *count < 0) bad("element count " + quoted(w[2]) + " is not a count");
+      elements.push_back({std::string(w[1]), static_cast<std::uint64_t>(*count), {}});
+    } else if (w[0] == "property") {
+      if (elements.empty()) bad("property before any element");
+      Property p;
+      if (w.size() == 5 && w[1] == "list") {
+        p.count_size = type_size(w[2]);
+        p.count_signed = w[2][0] != 'u';
+        p.size = type_size(w[3]);
+        if (p.count_size == 0 || p.count_size == 8 || p.size == 0)
+          bad("list property needs an integer count type and a value type");
+      } else if (w.size() == 3) {
+        p.size = type_size(w[1]);
+        if (p.size == 0) bad("unknown property type " + quoted(w[1]));
+      } else {
+        bad("property needs a type and a name");
+      }
+      elements.back().properties.push_back(p);
+    } else {
+      bad("unknown header line " + quoted(w[0]));
+    }
+  }
+  if (!have_format) fail(name, "PLY header has no format line");
+
+  if (format == kAscii) {
+    // Every value a number; lists as long as their counts say. Tokens are walked in place.
+    std::size_t i = body;
+    auto token = [&](std::string_view& t) {
+      while (i < all.size() && std::isspace(static_cast<unsigned char>(all[i]))) ++i;
+      std::size_t j = i;
+      while (j < all.size() && !std::isspace(static_cast<unsigned char>(all[j]))) ++j;
+      t = all.substr(i, j - i);
+      i = j;
+      return !t.empty();
+    };
+    for (const Element& e : elements) {
+      // Each value takes two bytes at least ("0 "): a count beyond that is a lie.
+      if (!e.properties.empty() && e.count > (all.size() - body) / (2 * e.properties.size()))
+        fail(name, "element " + e.name + " claims " + std::to_string(e.count) + " entries, more than the file holds");
+      for (std::uint64_t k = 0; k < e.count; ++k)
+        for (const Property& p : e.properties) {
+          std::string_view t;
+          if (!token(t)) fail(name, "PLY file ends early in element " + e.name + " (truncated?)");
+          std::uint64_t items = 1;
+          if (p.count_size) {
+            const auto n = parse_int(t);
+            if (!n || *n < 0) fail(name, "list count " + quoted(t) + " in element " + e.name + " is not a count");
+            items = static_cast<std::uint64_t>(*n);
+            if (items > all.size()) fail(name, "a list in element " + e.name + " claims more values than the file holds");
+          } else if (!parse_double(t)) {
+            fail(name, "value " + quoted(t) + " in element " + e.name + " is not a finite number");
+          }
+          if (!p.count_size) continue;
+          for (std::uint64_t v = 0; v < items; ++v) {
+            if (!token(t)) fail(name, "PLY file ends early in a list of element " + e.name + " (truncated?)");
+            if (!parse_double(t)) fail(name, "value " + quoted(t) + " in element " + e.name + " is not a finite number");
+          }
+        }
+    }
+    return;
+  }
+  // Binary: walk the values without reading them, checking each step stays inside the file.
+  const std::uint64_t size = bytes.size();
+  std::uint64_t at = body;
+  for (const Element& e : elements) {
+    std::uint64_t least = 0;
+    for (const Property& p : e.properties) least += static_cast<std::uint64_t>(p.count_size ? p.count_size : p.size);
+    if (least == 0 && e.count > 0) fail(name, "element " + e.name + " has entries but no properties");
+    if (least > 0 && e.count > (size - at) / least)
+      fail(name, "element " + e.name + " claims " + std::to_string(e.count) + " entries, more than the file holds (" +
+                     std::to_string(size) + " bytes; truncated?)");
+    for (std::uint64_t k = 0; k < e.count; ++k)
+      for (const Property& p : e.properties) {
+        if (!p.count_size) {
+          if (size - at < static_cast<std::uint64_t>(p.size)) fail(name, "PLY file ends early in element " + e.name);
+          at += static_cast<std::uint64_t>(p.size);
+          continue;
+        }
+        if (size - at < static_cast<std::uint64_t>(p.count_size)) fail(name, "PLY file ends early in element " + e.name);
+        bool negative = false;
+        const std::uint64_t items = read_count(bytes.data() + at, p.count_size, p.count_signed, format == kBig, negative);
+        at += static_cast<std::uint64_t>(p.count_size);
+        if (negative) fail(name, "a list in element " + e.name + " has a negative count");
+        if (items > (size - at) / static_cast<std::uint64_t>(p.size))
+          fail(name, "a list in element " + e.name + " claims more values than the file holds (truncated?)");
+        at += items * static_cast<std::uint64_t>(p.size);
+      }
+  }
+}
+
+}  // namespace cg::import::detail
