@@ -2,6 +2,7 @@
 # (scripts/fuzz.sh configures build-fuzz/ that way, with -DCG_SANITIZE=ON for ASan + UBSan):
 #   fuzz_patch  cg::parse_patch, then tessellate     fuzz_model  cg::parse_model
 #   fuzz_scene  cg::scene::parse_scene without reading assets
+#   fuzz_import cg::import::parse_model (glTF, PLY, STL, OBJ through tinygltf and assimp)
 # Each target's seed corpus is copied to <build>/fuzz/corpus/<target>/ at build time.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(WARNING "CG_FUZZ needs clang (libFuzzer); configure with CXX=clang++ CC=clang. Skipping fuzz/.")
@@ -12,7 +13,7 @@ if(NOT CG_SANITIZE)
 endif()
 
 # Coverage for libFuzzer in the code under test, not only in the targets.
-foreach(lib cg_common cg_engine_core)
+foreach(lib cg_common cg_engine_core cg_import)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
@@ -33,6 +34,7 @@ endfunction()
 cg_fuzz_target(fuzz_patch fuzz_patch.cpp cg_common)
 cg_fuzz_target(fuzz_model fuzz_model.cpp cg_common)
 cg_fuzz_target(fuzz_scene fuzz_scene.cpp cg_engine_core)
+cg_fuzz_target(fuzz_import fuzz_import.cpp cg_import)
 
 # ---- seed corpora ----------------------------------------------------------------------------
 set(src ${PROJECT_SOURCE_DIR})
@@ -41,6 +43,9 @@ file(GLOB_RECURSE patch_seeds CONFIGURE_DEPENDS
 file(GLOB_RECURSE model_seeds CONFIGURE_DEPENDS
   ${src}/tests/data/*.3d ${src}/tests/data/*.indexed ${src}/tests/data/*.obj
   ${src}/tests/bad_inputs/*.3d ${src}/tests/bad_inputs/*.indexed ${src}/fuzz/seeds/model/*)
+file(GLOB_RECURSE import_seeds CONFIGURE_DEPENDS
+  ${src}/tests/data/import/*.glb ${src}/tests/data/import/*.gltf ${src}/tests/data/import/*.ply
+  ${src}/tests/data/import/*.stl ${src}/tests/data/import/*.obj ${src}/fuzz/seeds/import/*)
 file(GLOB_RECURSE scene_seeds CONFIGURE_DEPENDS
   ${src}/examples/*.xml ${src}/tests/data/*.xml ${src}/tests/bad_inputs/*.xml ${src}/fuzz/seeds/scene/*)
 
@@ -60,6 +65,7 @@ endfunction()
 cg_fuzz_seeds(fuzz_patch ${patch_seeds})
 cg_fuzz_seeds(fuzz_model ${model_seeds})
 cg_fuzz_seeds(fuzz_scene ${scene_seeds})
+cg_fuzz_seeds(fuzz_import ${import_seeds})
 
 # Stand-ins for the asset names in the scene seeds (file="..." and texture="...").
 set(asset_names)

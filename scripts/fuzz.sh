@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes the readers of user files with libFuzzer: builds build-fuzz/ with clang, -DCG_FUZZ=ON
 # and AddressSanitizer + UndefinedBehaviorSanitizer, then runs each target for SECONDS.
-#   scripts/fuzz.sh SECONDS [TARGET...]      targets: fuzz_patch fuzz_model fuzz_scene (default all)
+#   scripts/fuzz.sh SECONDS [TARGET...]      targets: fuzz_patch fuzz_model fuzz_scene fuzz_import (default all)
 # Inputs that crash (or leak, or break a checked invariant) are saved as
 # build-fuzz/crashes/<target>-crash-<sha1>; the corpus each run grows is kept in
 # build-fuzz/corpus-run/<target>/ and reused by the next run. Reproduce one with
@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:?usage: scripts/fuzz.sh SECONDS [TARGET...]}
 shift
 targets=("$@")
-((${#targets[@]})) || targets=(fuzz_patch fuzz_model fuzz_scene)
+((${#targets[@]})) || targets=(fuzz_patch fuzz_model fuzz_scene fuzz_import)
 build=${FUZZ_BUILD_DIR:-$PWD/build-fuzz}
 
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCG_FUZZ=ON -DCG_SANITIZE=ON \
