@@ -21,6 +21,8 @@ CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCG_FUZZ=ON -DCG_SANITIZE=
 ninja -C "$build" -j"${FUZZ_BUILD_JOBS:-2}" "${targets[@]}"
 
 mkdir -p "$build/crashes"
+# Leaks inside the libraries the project uses (not its own) are suppressed as in the test suite.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/.ci/lsan.supp}
 found=0
 for t in "${targets[@]}"; do
   mkdir -p "$build/corpus-run/$t"

@@ -54,3 +54,19 @@ target_link_libraries(window_tests PRIVATE cg_headless_osmesa cg_test_fixtures G
 target_compile_definitions(window_tests PRIVATE CG_ENGINE_EXE="$<TARGET_FILE:engine>")
 add_dependencies(window_tests engine)
 gtest_discover_tests(window_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS window RUN_SERIAL TRUE)
+
+# glTF: every file the generator and `engine --export` write is run through the Khronos
+# glTF-Validator (pinned in tests/gltf_validator, installed by npm ci into the build folder by the
+# gltf_validator_install fixture) and must have no error and no warning.
+add_test(NAME gltf_validator_install
+  COMMAND ${CMAKE_COMMAND} -DDEST=${PROJECT_BINARY_DIR}/gltf-validator
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator/install.cmake)
+set_tests_properties(gltf_validator_install PROPERTIES FIXTURES_SETUP gltf_validator LABELS gltf)
+file(GLOB gltf_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gltf/*_test.cpp)
+add_executable(gltf_tests ${gltf_sources})
+target_link_libraries(gltf_tests PRIVATE cg_test_fixtures GTest::gtest_main)
+target_compile_definitions(gltf_tests PRIVATE CG_GENERATOR_EXE="$<TARGET_FILE:generator>"
+  CG_ENGINE_EXE="$<TARGET_FILE:engine>")
+add_dependencies(gltf_tests generator engine example_models)
+gtest_discover_tests(gltf_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS gltf FIXTURES_REQUIRED gltf_validator TIMEOUT 600)

@@ -64,11 +64,18 @@ void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
   const std::string_view all(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   if (all.substr(0, 3) != "ply" || all.size() < 4 || (all[3] != '\n' && all[3] != '\r'))
     fail(name, "not a PLY file (it does not start with \"ply\")");
-  const std::size_t end = all.find("end_header");
-  if (end == std::string_view::npos || end > (1u << 20)) fail(name, "PLY header has no end_header line");
-  std::size_t body = all.find('\n', end);
-  if (body == std::string_view::npos) fail(name, "PLY file ends right after its header");
-  ++body;
+  // The header ends at a line that is exactly "end_header" (a CR before its newline allowed).
+  std::size_t end = std::string_view::npos;
+  for (std::size_t at = all.find("\nend_header"); at != std::string_view::npos && at < (1u << 20);
+       at = all.find("\nend_header", at + 1)) {
+    const std::size_t after = at + 11;
+    if (after < all.size() && (all[after] == '\n' || (all[after] == '\r' && after + 1 < all.size() && all[after + 1] == '\n'))) {
+      end = at + 1;
+      break;
+    }
+  }
+  if (end == std::string_view::npos) fail(name, "PLY header has no end_header line");
+  const std::size_t body = all.find('\n', end) + 1;
 
   enum { kAscii, kLittle, kBig } format = kAscii;
   bool have_format = false;

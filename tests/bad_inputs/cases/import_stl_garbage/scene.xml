@@ -1,0 +1,7 @@
+<world>
+  <group>
+    <models>
+      <model file="m.stl"/>
+    </models>
+  </group>
+</world>
