@@ -18,6 +18,8 @@ struct Property {
   int size = 0;        // bytes of the value (binary); for a list, of each item
   int count_size = 0;  // a list's count type in bytes; 0 for a scalar
   bool count_signed = false;
+  bool item_signed = false;
+  bool vertex_indices = false;  // a face's list of vertex indices: each must name a vertex
 };
 
 struct Element {
@@ -109,6 +111,10 @@ void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
         p.count_size = type_size(w[2]);
         p.count_signed = w[2][0] != 'u';
         p.size = type_size(w[3]);
+        p.item_signed = w[3][0] != 'u';
+        p.vertex_indices = elements.back().name == "face" && (w[4] == "vertex_indices" || w[4] == "vertex_index");
+        if (p.vertex_indices && (w[3] == "float" || w[3] == "double" || w[3] == "float32" || w[3] == "float64"))
+          bad("vertex indices must be integers");
         if (p.count_size == 0 || p.count_size == 8 || p.size == 0)
           bad("list property needs an integer count type and a value type");
       } else if (w.size() == 3) {
@@ -123,6 +129,14 @@ void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
     }
   }
   if (!have_format) fail(name, "PLY header has no format line");
+  std::uint64_t vertices = 0;
+  for (const Element& e : elements)
+    if (e.name == "vertex") vertices = e.count;
+  auto check_index = [&](long long index, const Element& e) {
+    if (index < 0 || static_cast<std::uint64_t>(index) >= vertices)
+      fail(name, "a " + e.name + " names vertex " + std::to_string(index) + ", out of range (the file has " +
+                     std::to_string(vertices) + " vertices)");
+  };
 
   if (format == kAscii) {
     // Every value a number; lists as long as their counts say. Tokens are walked in place.
@@ -149,6 +163,7 @@ void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
             if (!n || *n < 0) fail(name, "list count " + quoted(t) + " in element " + e.name + " is not a count");
             items = static_cast<std::uint64_t>(*n);
             if (items > all.size()) fail(name, "a list in element " + e.name + " claims more values than the file holds");
+            if (p.vertex_indices && items < 3) fail(name, "a face needs at least three vertices, one has " + std::to_string(items));
           } else if (!parse_double(t)) {
             fail(name, "value " + quoted(t) + " in element " + e.name + " is not a finite number");
           }
@@ -156,6 +171,11 @@ void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
           for (std::uint64_t v = 0; v < items; ++v) {
             if (!token(t)) fail(name, "PLY file ends early in a list of element " + e.name + " (truncated?)");
             if (!parse_double(t)) fail(name, "value " + quoted(t) + " in element " + e.name + " is not a finite number");
+            if (p.vertex_indices) {
+              const auto index = parse_int(t);
+              if (!index) fail(name, "vertex index " + quoted(t) + " in element " + e.name + " is not an integer");
+              check_index(*index, e);
+            }
           }
         }
     }
@@ -185,6 +205,15 @@ void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
         if (negative) fail(name, "a list in element " + e.name + " has a negative count");
         if (items > (size - at) / static_cast<std::uint64_t>(p.size))
           fail(name, "a list in element " + e.name + " claims more values than the file holds (truncated?)");
+        if (p.vertex_indices && items < 3)
+          fail(name, "a face needs at least three vertices, one has " + std::to_string(items));
+        if (p.vertex_indices)
+          for (std::uint64_t v = 0; v < items; ++v) {
+            bool negative = false;
+            const std::uint64_t raw = read_count(bytes.data() + at + v * static_cast<std::uint64_t>(p.size), p.size,
+                                                 p.item_signed, format == kBig, negative);
+            check_index(negative ? -1 : static_cast<long long>(raw), e);
+          }
         at += items * static_cast<std::uint64_t>(p.size);
       }
   }
