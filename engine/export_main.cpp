@@ -41,11 +41,14 @@ int run_export(const scene::Scene& scene, const EngineOptions& options) {
               count(s.meshes, "mesh", "meshes").c_str(), count(s.materials, "material", "materials").c_str(),
               count(s.textures, "texture", "textures").c_str(), count(s.lights, "light", "lights").c_str());
   if (s.channels > 0) {
-    std::printf("animation: %s, %zu keys, repeating every %g s%s; largest deviation from the engine "
-                "between keys: %.3g units (%.2g of the path's size), %.3g degrees\n",
+    char position[128] = "";
+    if (s.translation_channels > 0)
+      std::snprintf(position, sizeof position, "%.3g units (%.2g of the path's size), ", s.worst_position_error,
+                    s.worst_relative_position_error);
+    std::printf("animation: %s, %zu keys, repeating every %g s%s; largest deviation from the engine between keys: "
+                "%s%.3g degrees\n",
                 count(s.channels, "channel", "channels").c_str(), s.keys, s.cycle,
-                s.seamless ? " (the common cycle: seamless)" : "", s.worst_position_error,
-                s.worst_relative_position_error, s.worst_angle_error_degrees);
+                s.seamless ? " (the common cycle: seamless)" : "", position, s.worst_angle_error_degrees);
     if (!s.seamless) std::printf("animation: %s\n", s.cycle_note.c_str());
   }
   return 0;

@@ -175,6 +175,7 @@ void add_animation(gltf::Document& doc, const scene::Scene& scene, const NodeTre
       if (rotation) {
         summary.worst_angle_error_degrees = std::max(summary.worst_angle_error_degrees, c.error);
       } else {
+        ++summary.translation_channels;
         summary.worst_position_error = std::max(summary.worst_position_error, c.error);
         summary.worst_relative_position_error =
             std::max(summary.worst_relative_position_error, c.size > 0 ? c.error / c.size : 0.0);

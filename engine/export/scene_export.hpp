@@ -34,6 +34,7 @@ struct ExportSummary {
   double worst_position_error = 0.0;   // in the units of the node it moves
   double worst_relative_position_error = 0.0;  // that error over its path's extent
   double worst_angle_error_degrees = 0.0;
+  std::size_t translation_channels = 0;
   std::vector<std::string> warnings;   // e.g. models with no triangles, left out
   std::vector<std::string> files;      // write_scene only: the files written, main first
 };
