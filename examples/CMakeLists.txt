@@ -35,4 +35,24 @@ add_custom_command(OUTPUT ${textures}
   DEPENDS make_textures
   COMMENT "make_textures: the demo's procedural textures")
 
+# examples/imported.xml: models in other tools' formats, made here (nothing downloaded).
+example_model(imported_torus.glb torus 1 0.35 48 24)
+example_model(imported_teapot.gltf patch ${CMAKE_CURRENT_SOURCE_DIR}/teapot.patch 8)
+set(imported_data ${PROJECT_SOURCE_DIR}/tests/data/import)
+add_custom_command(OUTPUT ${models_dir}/tetra.ply ${models_dir}/tetra.stl
+  COMMAND ${CMAKE_COMMAND} -E copy ${imported_data}/tetra_binary.ply ${models_dir}/tetra.ply
+  COMMAND ${CMAKE_COMMAND} -E copy ${imported_data}/tetra_ascii.stl ${models_dir}/tetra.stl
+  DEPENDS ${imported_data}/tetra_binary.ply ${imported_data}/tetra_ascii.stl VERBATIM)
+list(APPEND example_models ${models_dir}/tetra.ply ${models_dir}/tetra.stl)
+if(TARGET engine)
+  add_custom_command(OUTPUT ${models_dir}/ringed_planet.glb
+    COMMAND engine ${CMAKE_CURRENT_SOURCE_DIR}/ringed_planet.xml --export ringed_planet.glb
+    WORKING_DIRECTORY ${models_dir}
+    DEPENDS engine ${CMAKE_CURRENT_SOURCE_DIR}/ringed_planet.xml ${models_dir}/planet.3d
+            ${models_dir}/saturn_ring.3d ${models_dir}/moon.3d ${textures}
+    COMMENT "engine ringed_planet.xml --export ringed_planet.glb"
+    VERBATIM)
+  list(APPEND example_models ${models_dir}/ringed_planet.glb)
+endif()
+
 add_custom_target(example_models ALL DEPENDS ${example_models} ${textures})

@@ -16,7 +16,15 @@ packages=(
   xvfb xauth xdotool                        # driving the real window in tests
   clang libclang-rt-14-dev                  # libFuzzer targets (scripts/fuzz.sh)
   time                                      # /usr/bin/time -v: peak memory in bench/
+  nlohmann-json3-dev                        # glTF JSON (export and import)
+  libtinygltf-dev                           # reading glTF models (<model file="x.glb">)
+  libassimp-dev                             # reading PLY, STL and OBJ-with-materials models
 )
+# node and npm run the Khronos glTF-Validator in the tests (tests/gltf_validator). A node already
+# installed (from any source, which may bundle its own npm) is kept.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

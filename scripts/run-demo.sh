@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: builds everything, generates the models, and shows the solar system demo:
-# in a window where there is a display, otherwise as PNG frames rendered headlessly.
+# in a window where there is a display, otherwise as PNG frames rendered headlessly; and writes
+# it as out/solar.glb (DEMO_EXPORT=0 skips that).
 # Extra arguments go to the engine (e.g. --size 1280x720).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -10,6 +11,11 @@ scene=$root/examples/solar.xml
 # The models were generated into $build/examples by the build; the engine finds them through
 # the working directory.
 cd "$build/examples"
+# The demo as glTF 2.0 too (animated; opens in Blender, three.js and online viewers).
+if [ "${DEMO_EXPORT:-1}" != 0 ]; then
+  mkdir -p "$root/out"
+  "$build/engine/engine" "$scene" --export "$root/out/solar.glb"
+fi
 if [ -n "${DISPLAY:-}" ] && "$build/engine/engine" --check-display 2>/dev/null; then
   exec "$build/engine/engine" "$scene" "$@"
 fi

@@ -86,11 +86,10 @@ Cycle common_cycle(const std::vector<double>& periods, double max_seconds) {
     const double laps = longest / p;
     if (std::abs(laps - std::round(laps)) > 1e-9 * laps) ++misfits;
   }
-  cycle.note = std::string(rational ? "the periods' least common multiple is more than "
-                                    : "the periods have no common multiple of at most ") +
-               seconds_text(max_seconds) + " s, so the animation repeats every " + seconds_text(longest) +
-               " s (the longest period) and " + std::to_string(misfits) + " of " +
-               std::to_string(periods.size()) + " motions jump back to their start at each repeat";
+  cycle.note = "the periods' least common multiple is more than " + seconds_text(max_seconds) +
+               " s (or they have none), so the animation repeats every " + seconds_text(longest) +
+               " s (the longest period) and " + std::to_string(misfits) + " of " + std::to_string(periods.size()) +
+               " motions jump back to their start at each repeat";
   return cycle;
 }
 
