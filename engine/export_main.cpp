@@ -3,19 +3,13 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "cg/text.hpp"
 #include "export/scene_export.hpp"
 
 namespace cg::engine {
 
 namespace {
 
-std::string human_bytes(double bytes) {
-  char buf[32];
-  if (bytes >= 1 << 20) std::snprintf(buf, sizeof buf, "%.1f MiB", bytes / (1 << 20));
-  else if (bytes >= 1 << 10) std::snprintf(buf, sizeof buf, "%.1f KiB", bytes / (1 << 10));
-  else std::snprintf(buf, sizeof buf, "%.0f bytes", bytes);
-  return buf;
-}
 
 std::string count(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);

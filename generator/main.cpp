@@ -9,6 +9,7 @@
 
 #include "cg/error.hpp"
 #include "cg/model_io.hpp"
+#include "cg/text.hpp"
 #include "cg/version.hpp"
 #include "commands.hpp"
 
@@ -50,13 +51,6 @@ int usage_error(const std::string& message) {
   return 2;
 }
 
-std::string human_bytes(double bytes) {
-  char buf[32];
-  if (bytes >= 1 << 20) std::snprintf(buf, sizeof buf, "%.1f MiB", bytes / (1 << 20));
-  else if (bytes >= 1 << 10) std::snprintf(buf, sizeof buf, "%.1f KiB", bytes / (1 << 10));
-  else std::snprintf(buf, sizeof buf, "%.0f bytes", bytes);
-  return buf;
-}
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -106,7 +100,7 @@ int main(int argc, char** argv) {
                                 : static_cast<double>(plan.vertices) * vertex_bytes +
                                       static_cast<double>(plan.triangles) * index_bytes;
     if (estimate > kMaxOutputBytes || plan.vertices > 0xffffffffull)
-      return usage_error("this would write about " + human_bytes(estimate) + " (" +
+      return usage_error("this would write about " + cg::human_bytes(estimate) + " (" +
                          std::to_string(plan.triangles) + " triangles); the limit is 4 GiB");
 
     const bool show_progress = ::isatty(2) && plan.triangles > 1'000'000;
@@ -125,7 +119,7 @@ int main(int argc, char** argv) {
                 : format == cg::ModelFormat::kGltf    ? "glTF"
                 : format == cg::ModelFormat::kIndexed ? "indexed"
                                                       : "triangle list",
-                human_bytes(static_cast<double>(bytes)).c_str());
+                cg::human_bytes(static_cast<double>(bytes)).c_str());
     return 0;
   } catch (const ArgumentError& e) {
     return usage_error(e.what());

@@ -19,6 +19,9 @@ bool iequals(std::string_view a, std::string_view b);
 // `"value"` quoted for messages, with control characters escaped and long values cut.
 std::string quoted(std::string_view value);
 
+// A size for messages: "512 bytes", "6.1 KiB", "31.3 MiB".
+std::string human_bytes(double bytes);
+
 // Reads a whole file; throws UserError naming the path when it cannot.
 std::string read_file(const std::string& path);
 

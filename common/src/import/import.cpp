@@ -1,11 +1,8 @@
 // Which importer reads which file (cg/import.hpp).
 #include "cg/import.hpp"
 
-#include <sys/stat.h>
-
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "cg/error.hpp"
 #include "cg/text.hpp"
@@ -14,6 +11,8 @@
 namespace cg::import {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 // Largest model file read: the glTF reader's limit (it counts bytes in 32 bits), for all.
 constexpr std::uint64_t kMaxFileBytes = 0x7fffffffu;
@@ -53,21 +52,13 @@ Model parse_model(std::span<const std::uint8_t> bytes, Format format, const std:
 }
 
 Model read_model(const std::string& path, Format format) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw UserError(SourcePos{path, 0}, std::string("cannot open: ") + std::strerror(errno));
-  struct Closer {
-    std::FILE* f;
-    ~Closer() { std::fclose(f); }
-  } closer{f};
-  struct stat info {};
-  if (fstat(fileno(f), &info) != 0 || !S_ISREG(info.st_mode))
-    throw UserError(SourcePos{path, 0}, "cannot read (is it a folder?)");
-  if (static_cast<std::uint64_t>(info.st_size) > kMaxFileBytes)
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw UserError(SourcePos{path, 0}, "cannot read (is it a folder?)");
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > kMaxFileBytes)
     throw UserError(SourcePos{path, 0}, "larger than 2 GiB, the most a model file may be");
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(info.st_size));
-  if (!bytes.empty() && std::fread(bytes.data(), 1, bytes.size(), f) != bytes.size())
-    throw UserError(SourcePos{path, 0}, std::string("read failed: ") + std::strerror(errno));
-  return parse_model(bytes, format, path);
+  const std::string text = read_file(path);  // names the path when it cannot
+  return parse_model(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), format, path);
 }
 
 }  // namespace cg::import
