@@ -11,7 +11,30 @@ add_library(cg_common STATIC
   src/catmull_rom.cpp
   src/image.cpp
   src/text_buffer.cpp
+  # glTF 2.0 writing (the generator's .glb/.gltf, the engine's --export)
+  src/gltf_document.cpp
+  src/gltf_material.cpp
+  src/gltf_write.cpp
+  src/gltf_mesh_file.cpp
+  src/mesh_normals.cpp
 )
 target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
 target_link_libraries(cg_common PUBLIC cg_glm Threads::Threads PRIVATE stb)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(cg_common PUBLIC nlohmann_json::nlohmann_json)
+
+# cg_import: model files of other tools (glTF with tinygltf, PLY/STL/OBJ with assimp), for the
+# engine's <model file>. Not linked by the generator.
+find_package(assimp REQUIRED)
+add_library(cg_import STATIC
+  src/import/import.cpp
+  src/import/import_parts.cpp
+  src/import/gltf_import.cpp
+  src/import/tinygltf_impl.cpp
+  src/import/assimp_import.cpp
+  src/import/ply_check.cpp
+)
+target_link_libraries(cg_import PUBLIC cg_common PRIVATE assimp::assimp stb)
+# tinygltf's own code is not the project's: its warnings are not ours to fix.
+set_source_files_properties(src/import/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")

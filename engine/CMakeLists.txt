@@ -22,9 +22,15 @@ add_library(cg_engine_core STATIC
   view/frame_times.cpp
   view/scene_outline.cpp
   view/script_player.cpp
+  # Scene + animation -> glTF 2.0 (no GL)
+  export/cycle.cpp
+  export/channels.cpp
+  export/node_tree.cpp
+  export/assets_export.cpp
+  export/scene_export.cpp
 )
 target_include_directories(cg_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2)
+target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2 stb cg_import)
 
 # cg_render: the only code that calls GL. It names gl* functions directly (render/gl.hpp) and
 # links no GL library itself: each program below links exactly one.
@@ -67,3 +73,6 @@ add_executable(engine main.cpp cli_options.cpp headless_main.cpp platform/glut_w
   platform/display_check.cpp platform/live_scene.cpp)
 target_link_libraries(engine PRIVATE cg_headless_egl GLUT::GLUT GLEW::GLEW OpenGL::GL X11::X11)
 target_link_libraries(engine PRIVATE cg_ui cg_file_watcher)
+
+# --export FILE.glb|FILE.gltf (export/ does the work, without GL)
+target_sources(engine PRIVATE export_main.cpp)

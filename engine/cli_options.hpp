@@ -5,6 +5,7 @@
 //     [--time T] [--size WxH] [--frames N --fps F] [--wireframe] [--axes] [--curves]
 //     [--no-lighting] [--no-textures] [--no-cull]
 //   engine SCENE.xml [--no-ui] [--script FILE]        the window without its panel / scripted
+//   engine SCENE.xml --export out.glb [--export-cycle S]   the scene as glTF 2.0
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,6 +33,11 @@ struct EngineOptions {
   // Window only: start with the ImGui panel shown (--no-ui: hidden; 'u' flips it). Headless
   // frames never show it.
   bool ui = true;
+
+  // --export FILE.glb|FILE.gltf: write the scene as glTF 2.0 (no window; with --headless, the
+  // frames too). --export-cycle S: the animation's length (0: the scene's common cycle).
+  std::string export_path;
+  double export_cycle = 0.0;
 };
 
 class ArgumentError : public std::runtime_error {
