@@ -12,6 +12,8 @@ add_library(cg_engine_core STATIC
   scene/transforms.cpp
   scene/models.cpp
   anim/evaluate.cpp
+  anim/path_frames.cpp
+  anim/extent.cpp
   view/heading.cpp
   view/orbit_camera.cpp
   view/fly_camera.cpp

@@ -32,20 +32,6 @@ glm::vec3 safe_axis(glm::vec3 axis) {
 
 }  // namespace
 
-glm::mat3 align_frame(glm::vec3 tangent) {
-  // Up is a pure function of the tangent: world +Y, unless the tangent is within ~2.6 degrees of
-  // vertical, where world +Y can no longer fix a roll; there the reference becomes world -Z
-  // (so a path climbing straight up keeps its model facing the viewer of the default camera).
-  // This makes the frame a function of t alone, never of earlier frames, and never NaN.
-  float len = glm::length(tangent);
-  glm::vec3 x = len > 1e-12f && std::isfinite(len) ? tangent / len : glm::vec3(1.0f, 0.0f, 0.0f);
-  glm::vec3 reference(0.0f, 1.0f, 0.0f);
-  if (std::abs(x.y) > 0.999f) reference = glm::vec3(0.0f, 0.0f, -1.0f);
-  glm::vec3 z = glm::normalize(glm::cross(x, reference));
-  glm::vec3 y = glm::cross(z, x);
-  return glm::mat3(x, y, z);
-}
-
 glm::mat4 transform_matrix(const scene::Transform& transform, double t) {
   return std::visit(
       [t](const auto& op) -> glm::mat4 {
@@ -61,9 +47,10 @@ glm::mat4 transform_matrix(const scene::Transform& transform, double t) {
           const auto angle = static_cast<float>(lap(t, op.period) * kTwoPi);
           return glm::rotate(identity, angle, safe_axis(op.axis));
         } else {
-          const CurveSample s = catmull_rom_loop(op.points, lap(t, op.period));
+          const double f = lap(t, op.period);
+          const CurveSample s = catmull_rom_loop(op.points, f);
           glm::mat4 m = glm::translate(identity, s.position);
-          if (op.align) m = m * glm::mat4(align_frame(s.derivative));
+          if (op.align) m = m * glm::mat4(PathFrames(op.points).at(f, s));
           return m;
         }
       },
@@ -79,7 +66,13 @@ Animator::Animator(const scene::Scene& scene) : scene_(scene), steps_(scene.grou
                          std::holds_alternative<scene::TimedTranslate>(tr.op);
       if (timed) {
         const auto* spin = std::get_if<scene::TimedRotate>(&tr.op);
-        steps.push_back({glm::mat4(1.0f), &tr, spin ? safe_axis(spin->axis) : glm::vec3(0.0f, 1.0f, 0.0f)});
+        const auto* path = std::get_if<scene::TimedTranslate>(&tr.op);
+        int frames = -1;
+        if (path && path->align) {
+          frames = static_cast<int>(path_frames_.size());
+          path_frames_.emplace_back(path->points);
+        }
+        steps.push_back({glm::mat4(1.0f), &tr, spin ? safe_axis(spin->axis) : glm::vec3(0.0f, 1.0f, 0.0f), frames});
         open_run = false;
       } else {
         if (!open_run) steps.push_back({glm::mat4(1.0f), nullptr});
@@ -167,9 +160,10 @@ void Animator::evaluate(double t, Frame& out) {
       // The same matrices as transform_matrix(), multiplied in without full 4x4 products.
       if (const auto* path = std::get_if<scene::TimedTranslate>(&step.timed->op)) {
         out.paths.push_back({m, path});
-        const CurveSample s = catmull_rom_loop(path->points, lap(t, path->period));
+        const double f = lap(t, path->period);
+        const CurveSample s = catmull_rom_loop(path->points, f);
         multiply_translation(m, s.position);
-        if (path->align) multiply_rotation(m, align_frame(s.derivative));
+        if (step.frames >= 0) multiply_rotation(m, path_frames_[static_cast<std::size_t>(step.frames)].at(f, s));
       } else {
         const auto& spin = std::get<scene::TimedRotate>(step.timed->op);
         multiply_rotation(m, axis_rotation(static_cast<float>(lap(t, spin.period) * kTwoPi), step.axis));
@@ -210,21 +204,6 @@ Bounds world_bounds(const scene::Scene& scene, double t) {
     }
   }
   return b;
-}
-
-scene::Camera frame_scene(const scene::Scene& scene) {
-  scene::Camera camera;
-  const Bounds b = world_bounds(scene, 0.0);
-  const glm::vec3 centre = b.empty ? glm::vec3(0.0f) : b.centre();
-  const float radius = b.empty ? 1.0f : std::max(0.5f * glm::length(b.max - b.min), 1e-3f);
-  const float half_fov = glm::radians(camera.fov_degrees) / 2;
-  const float distance = radius / std::sin(half_fov) * 1.05f;
-  camera.look_at = centre;
-  camera.position = centre + distance * glm::normalize(glm::vec3(1.0f, 0.8f, 1.0f));
-  camera.near_plane = std::max(distance - radius, distance * 0.01f) * 0.5f;
-  camera.far_plane = (distance + radius) * 2.0f;
-  camera.from_file = false;
-  return camera;
 }
 
 }  // namespace cg::anim

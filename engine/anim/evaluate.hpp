@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include "anim/path_frames.hpp"
 #include "scene/scene.hpp"
 
 namespace cg::anim {
@@ -31,12 +32,10 @@ struct Frame {
 };
 
 // The matrix of one transform at time t (seconds). Timed parts reduce t modulo their period in
-// double precision first, so t = 1e6 s is as exact as t = 0.
+// double precision first, so t = 1e6 s is as exact as t = 0. An aligned path's frames
+// (PathFrames) are integrated afresh on each call: for many times, use an Animator, which
+// integrates each path once.
 glm::mat4 transform_matrix(const scene::Transform& transform, double t);
-
-// The aligned frame of a curve: x follows `tangent`, y and z complete it (see align_frame in
-// evaluate.cpp for the choice of up). Columns are unit and orthogonal for any input.
-glm::mat3 align_frame(glm::vec3 tangent);
 
 // Evaluates one Scene at any time, quickly: built once, it has every run of consecutive static
 // transforms of a group multiplied into one matrix, so a frame costs one product per run and per
@@ -46,15 +45,20 @@ class Animator {
   explicit Animator(const scene::Scene& scene);
   // Fills `out` (reusing its storage) with every model's world matrix at time t.
   void evaluate(double t, Frame& out);
+  // After evaluate(t, ...): the world matrix of every group at that t, indexed as scene.groups
+  // (a group's models are drawn with it; its children start from it).
+  const std::vector<glm::mat4>& group_world() const { return group_world_; }
 
  private:
   struct Step {
     glm::mat4 fixed{1.0f};                     // a run of static transforms, or unused
     const scene::Transform* timed = nullptr;   // a timed rotate or translate, or null
     glm::vec3 axis{0.0f, 1.0f, 0.0f};          // a timed rotate's axis, made unit once
+    int frames = -1;                           // an aligned path's index into path_frames_
   };
   const scene::Scene& scene_;
   std::vector<std::vector<Step>> steps_;  // per group
+  std::vector<PathFrames> path_frames_;   // one per aligned path, integrated once
   std::vector<glm::mat4> group_world_;
 };
 
@@ -67,9 +71,5 @@ std::vector<glm::vec3> path_polyline(const scene::TimedTranslate& path, int samp
 
 // The world-space bounds of everything drawn at time t (empty if nothing is).
 Bounds world_bounds(const scene::Scene& scene, double t);
-
-// A camera that frames the whole scene at t = 0, looking from above and to the side; used for
-// files without <camera> (the old dialect).
-scene::Camera frame_scene(const scene::Scene& scene);
 
 }  // namespace cg::anim

@@ -1,7 +1,7 @@
 // load_scene / parse_scene: repair the text, parse it, check the root, walk the group tree.
 #include <string>
 
-#include "anim/evaluate.hpp"
+#include "anim/extent.hpp"
 #include "cg/text.hpp"
 #include "scene/asset_resolver.hpp"
 #include "scene/attributes.hpp"

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cg/model_io.hpp"
+#include "cg/patch.hpp"
 #include "platform/headless_renderer.hpp"
 #include "scene/scene.hpp"
 #include "support/image_compare.hpp"
@@ -94,6 +96,27 @@ TEST_F(Golden, lighting_switched_off_draws_flat_colours) {
   RenderOptions o;
   o.lighting = false;
   expect_golden("lit_specular", "lit_specular_unlit", 0, o);
+}
+
+// The staff's test_3_1 (the aligned teapot on its loop, inside a timed turn), drawn as the staff
+// draws it, at the start of the lap (the slides' first step), where the carried frame has rolled
+// furthest from a level one (lap fraction 0.75), and at the moment of the staff's screenshot.
+TEST_F(Golden, staff_test_3_1_aligned_teapot_at_four_times) {
+  if (!cg::test::official_available()) GTEST_SKIP() << "staff scenes not found at " << cg::test::official_dir();
+  const std::string phase = cg::test::official_dir() + "/phase_3";
+  cg::write_model_file(*folder_ + "/bezier_10.3d", cg::tessellate(cg::read_patch_file(phase + "/teapot.patch"), 10),
+                       cg::ModelFormat::kIndexed);
+  std::filesystem::copy_file(phase + "/test_3_1.xml", *folder_ + "/test_3_1.xml",
+                             std::filesystem::copy_options::overwrite_existing);
+  const auto scene = cg::scene::load_scene(*folder_ + "/test_3_1.xml");
+  cg::platform::HeadlessRenderer renderer(scene, 256, 256);
+  RenderOptions o = wire();
+  o.axes = true;
+  o.curves = true;
+  for (double t : {0.0, 2.5, 7.5, 26.85}) {
+    const std::string name = "test_3_1_t" + std::to_string(static_cast<int>(t * 100));
+    EXPECT_EQ(cg::test::check_golden(name, renderer.render(t, o)), "") << "t=" << t;
+  }
 }
 
 // The comparison must bite: visible changes fail it.
