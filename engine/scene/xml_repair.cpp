@@ -17,6 +17,20 @@ bool is_name_char(char c) {
   return is_name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.';
 }
 
+// The typographic quotes (UTF-8) a word processor puts in for " (“ ” „ ″ « ») and for ' (‘ ’).
+struct Quote {
+  std::size_t length = 0;  // 0: none
+  char plain = '"';        // the plain quote it stands for
+};
+
+Quote typographic_quote(std::string_view s) {
+  for (std::string_view q : {"\u201C", "\u201D", "\u201E", "\u2033", "\u00AB", "\u00BB"})
+    if (s.starts_with(q)) return {q.size(), '"'};
+  for (std::string_view q : {"\u2018", "\u2019"})
+    if (s.starts_with(q)) return {q.size(), '\''};
+  return {};
+}
+
 // Copies the input to the output, mending as it goes. `line_` always counts the newlines of the
 // input consumed so far; since newlines are only ever copied, it is also the output's line.
 class Repairer {
@@ -83,9 +97,10 @@ class Repairer {
     std::size_t n = 1;
     while (is_name_char(at(pos_ + n))) ++n;
     copy(n);
-    std::string unquoted;
-    int unquoted_line = 0;
-    std::size_t unquoted_index = 0;  // where its note goes, to keep notes in text order
+    std::string unquoted, curly;
+    int unquoted_line = 0, curly_line = 0;
+    std::size_t unquoted_index = 0, curly_index = 0;  // where their notes go, in text order
+    std::size_t unquoted_at = 0, curly_at = 0;        // where their first values began
     for (;;) {
       copy_spaces();
       const char c = at(pos_);
@@ -106,6 +121,10 @@ class Repairer {
       if (at(pos_) != '=') break;
       copy(1);
       copy_spaces();
+      if (const Quote open = typographic_quote(in_.substr(pos_)); open.length > 0) {
+        if (curly.empty()) curly_at = pos_;
+        if (typographic_value(name, open, curly, curly_line, curly_index)) continue;
+      }
       const char q = at(pos_);
       if (q == '"' || q == '\'') {
         const std::size_t close = in_.find(q, pos_ + 1);
@@ -135,6 +154,7 @@ class Repairer {
       if (unquoted.empty()) {
         unquoted_line = line_;
         unquoted_index = out_.repairs.size();
+        unquoted_at = pos_;
       }
       if (!unquoted.empty()) unquoted.push_back(' ');
       unquoted.append(name).append("=").append(value);
@@ -145,9 +165,55 @@ class Repairer {
         pos_ += commas;
       }
     }
-    if (!unquoted.empty())
-      out_.repairs.insert(out_.repairs.begin() + static_cast<std::ptrdiff_t>(unquoted_index),
-                          {unquoted_line, "attribute values without quotes read as quoted: " + unquoted});
+    // Each list's note goes where its first value was met; the later-met list is inserted first,
+    // so that the other's index still means what it meant when it was taken.
+    struct Note {
+      const std::string* list;
+      int line;
+      std::size_t index, first_at;
+      const char* what;
+    };
+    Note notes[2] = {{&unquoted, unquoted_line, unquoted_index, unquoted_at, "attribute values without quotes read as quoted: "},
+                     {&curly, curly_line, curly_index, curly_at, "typographic quotes around attribute values read as plain quotes: "}};
+    if (notes[0].first_at < notes[1].first_at) std::swap(notes[0], notes[1]);
+    for (const Note& n : notes)
+      if (!n.list->empty())
+        out_.repairs.insert(out_.repairs.begin() + static_cast<std::ptrdiff_t>(n.index), {n.line, n.what + *n.list});
+  }
+
+  // At a value that opens with the typographic quote `open`: when a quote of its kind (a
+  // typographic one or the plain one it stands for) closes it before the line or the tag ends,
+  // writes the value between them in plain quotes, records it in `list` and returns true;
+  // otherwise copies nothing and returns false (the value is then read as an unquoted one).
+  bool typographic_value(std::string_view name, Quote open, std::string& list, int& line,
+                         std::size_t& index) {
+    const std::size_t begin = pos_ + open.length;
+    std::size_t end = begin, close = 0;
+    for (; end < in_.size(); ++end) {
+      const char c = in_[end];
+      if (c == '\n' || c == '<' || c == '>') return false;
+      if (c == open.plain) {
+        close = 1;
+        break;
+      }
+      const Quote q = typographic_quote(in_.substr(end));
+      if (q.length > 0 && q.plain == open.plain) {
+        close = q.length;
+        break;
+      }
+    }
+    if (end >= in_.size()) return false;
+    const std::string_view value = in_.substr(begin, end - begin);
+    const char wrap = value.find('"') == std::string_view::npos ? '"' : '\'';
+    if (value.find(wrap) != std::string_view::npos) return false;
+    out_.text += wrap;
+    out_.text += value;
+    out_.text += wrap;
+    if (list.empty()) line = line_, index = out_.repairs.size();
+    if (!list.empty()) list.push_back(' ');
+    list.append(name).append("=").append(in_.substr(pos_, end + close - pos_));
+    pos_ = end + close;
+    return true;
   }
 
   std::string_view in_;

@@ -118,6 +118,20 @@ TEST(SceneD0, first_release_mistakes_load_with_warnings_naming_lines) {
   EXPECT_EQ(g.transforms[1].where.line, 10);
 }
 
+TEST(SceneD0, typographic_quotes_of_the_syntax_sheet_load_with_a_warning) {
+  const Scene s = load_scene(data("d0_typographic_quotes.xml"));
+  const std::string f = data("d0_typographic_quotes.xml");
+  ASSERT_EQ(s.warnings.size(), 2u) << ::testing::PrintToString(s.warnings);
+  EXPECT_EQ(s.warnings[0], f + ":3: warning: typographic quotes around attribute values read as plain quotes: "
+                               "x=\u201D5\u201D y=\u201D5\u201D z=\u201D5\u201D");
+  EXPECT_EQ(s.warnings[1], f + ":8: warning: typographic quotes around attribute values read as plain quotes: "
+                               "file=\u201Dsphere.3d\u201D");
+  EXPECT_EQ(s.camera.position, glm::vec3(5));
+  ASSERT_EQ(s.groups.at(0).models.size(), 1u);
+  EXPECT_EQ(s.groups[0].models[0].file, "sphere.3d");
+  EXPECT_FALSE(s.meshes.at(0).mesh.vertices.empty());
+}
+
 TEST(SceneOld, founding_report_forms_point_XYZ_and_rotate_time_XYZ) {
   const Scene s = load_scene(data("old_report.xml"));
   EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
