@@ -2,8 +2,10 @@
 // A (cols+1) x (rows+1) vertex grid, the building block of every primitive. Vertex (i, j) comes
 // from `make(i, j)`; i runs "right" and j "up" as seen from the front, so the triangles
 // (i,j) (i+1,j) (i,j+1) and (i+1,j) (i+1,j+1) (i,j+1) are counter-clockwise from the front.
-// Each cell is split along its (i+1,j)-(i,j+1) diagonal, as the course staff's generator splits
-// it, so our wireframes line up with the staff's screenshots.
+// Each cell is split along its (i+1,j)-(i,j+1) diagonal (Split::kFalling: from the front it
+// falls from top left to bottom right), or along (i,j)-(i+1,j+1) (Split::kRising), whichever the
+// course staff's generator uses for that surface, so our wireframes line up with the staff's
+// screenshots.
 // A collapsed row (a pole or apex, all its vertices at one point) gets one triangle per cell
 // instead of two, so no triangle is degenerate.
 #include <cstdint>
@@ -20,6 +22,7 @@ inline void reserve(Mesh& mesh, std::size_t vertices, std::size_t triangles) {
 }
 
 enum class Collapse { kNone, kBottomRow, kTopRow, kBoth };
+enum class Split { kFalling, kRising };
 
 // In a collapsed row each vertex serves one cell only: vertex i of the bottom row is corner of
 // cell i-1, vertex i of the top row of cell i (see the triangles in add_grid). Returns that cell's
@@ -31,7 +34,7 @@ inline double collapsed_cell_middle(int i, int cols, bool top_row) {
 }
 
 template <typename MakeVertex>
-void add_grid(Mesh& mesh, int cols, int rows, Collapse collapse, MakeVertex make) {
+void add_grid(Mesh& mesh, int cols, int rows, Collapse collapse, MakeVertex make, Split split = Split::kFalling) {
   const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
   const auto stride = static_cast<std::uint32_t>(cols + 1);
   for (int j = 0; j <= rows; ++j)
@@ -42,6 +45,11 @@ void add_grid(Mesh& mesh, int cols, int rows, Collapse collapse, MakeVertex make
     for (int i = 0; i < cols; ++i) {
       const std::uint32_t a = base + static_cast<std::uint32_t>(j) * stride + static_cast<std::uint32_t>(i);
       const std::uint32_t b = a + 1, c = a + stride + 1, d = a + stride;
+      if (split == Split::kRising && collapse == Collapse::kNone) {
+        mesh.indices.insert(mesh.indices.end(), {a, b, c});
+        mesh.indices.insert(mesh.indices.end(), {a, c, d});
+        continue;
+      }
       if (!(bottom && j == 0)) mesh.indices.insert(mesh.indices.end(), {a, b, d});
       if (!(top && j == rows - 1)) mesh.indices.insert(mesh.indices.end(), {b, c, d});
     }

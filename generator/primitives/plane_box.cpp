@@ -7,13 +7,14 @@ namespace {
 
 // One flat face: `origin` is its bottom-left corner seen from the front, `right` and `up` its
 // edges; the front is cross(right, up), which is where the normal points.
-void add_face(Mesh& mesh, glm::vec3 origin, glm::vec3 right, glm::vec3 up, int divisions) {
+void add_face(Mesh& mesh, glm::vec3 origin, glm::vec3 right, glm::vec3 up, int divisions,
+              Split split = Split::kFalling) {
   const glm::vec3 normal = glm::normalize(glm::cross(right, up));
   const float n = static_cast<float>(divisions);
   add_grid(mesh, divisions, divisions, Collapse::kNone, [&](int i, int j) {
     const float u = static_cast<float>(i) / n, v = static_cast<float>(j) / n;
     return Vertex{origin + u * right + v * up, normal, {u, v}};
-  });
+  }, split);
 }
 
 }  // namespace
@@ -32,12 +33,16 @@ Mesh box(float length, int divisions) {
   const std::size_t n = static_cast<std::size_t>(divisions);
   reserve(mesh, 6 * (n + 1) * (n + 1), 12 * n * n);
   const float h = length / 2, l = length;
-  add_face(mesh, {-h, -h, h}, {l, 0, 0}, {0, l, 0}, divisions);     // +Z
-  add_face(mesh, {h, -h, -h}, {-l, 0, 0}, {0, l, 0}, divisions);    // -Z
-  add_face(mesh, {h, -h, h}, {0, 0, -l}, {0, l, 0}, divisions);     // +X
-  add_face(mesh, {-h, -h, -h}, {0, 0, l}, {0, l, 0}, divisions);    // -X
-  add_face(mesh, {-h, h, h}, {l, 0, 0}, {0, 0, -l}, divisions);     // +Y
-  add_face(mesh, {-h, -h, -h}, {l, 0, 0}, {0, 0, l}, divisions);    // -Y
+  // The staff's generator splits opposite faces along the same world-space diagonal, so seen
+  // from outside one falls and the other rises: +X, -Z and +Y fall, +Z and -X rise (matched on
+  // the screenshots of test_1_4, test_2_1 and test_2_4: F 0.97 -> 1.00); -Y, which no screenshot
+  // shows, rises, as the opposite of +Y.
+  add_face(mesh, {-h, -h, h}, {l, 0, 0}, {0, l, 0}, divisions, Split::kRising);     // +Z
+  add_face(mesh, {h, -h, -h}, {-l, 0, 0}, {0, l, 0}, divisions, Split::kFalling);   // -Z
+  add_face(mesh, {h, -h, h}, {0, 0, -l}, {0, l, 0}, divisions, Split::kFalling);    // +X
+  add_face(mesh, {-h, -h, -h}, {0, 0, l}, {0, l, 0}, divisions, Split::kRising);    // -X
+  add_face(mesh, {-h, h, h}, {l, 0, 0}, {0, 0, -l}, divisions, Split::kFalling);    // +Y
+  add_face(mesh, {-h, -h, -h}, {l, 0, 0}, {0, 0, l}, divisions, Split::kRising);    // -Y
   return mesh;
 }
 

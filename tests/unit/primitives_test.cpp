@@ -370,4 +370,37 @@ TEST(Primitives, cone_base_sits_on_y0_and_apex_at_height) {
   EXPECT_EQ(base_centre, 1);
 }
 
+// The diagonal that splits each face's cells, as the course staff's generator draws it (seen on
+// their screenshots of test_1_4, test_2_1 and test_2_4; -Y is inferred, see plane_box.cpp).
+// "Rising" runs from the face's bottom left to its top right seen from outside, with the face's
+// up as below (world +Y for the sides; -Z for +Y, +Z for -Y, i.e. as seen from +Z's side).
+TEST(Primitives, box_faces_split_along_the_staffs_diagonals) {
+  struct Face {
+    const char* name;
+    glm::vec3 normal, right, up;
+    bool rising;
+  };
+  const Face faces[] = {{"+Z", {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, true},   {"-Z", {0, 0, -1}, {-1, 0, 0}, {0, 1, 0}, false},
+                        {"+X", {1, 0, 0}, {0, 0, -1}, {0, 1, 0}, false}, {"-X", {-1, 0, 0}, {0, 0, 1}, {0, 1, 0}, true},
+                        {"+Y", {0, 1, 0}, {1, 0, 0}, {0, 0, -1}, false}, {"-Y", {0, -1, 0}, {1, 0, 0}, {0, 0, 1}, true}};
+  const cg::Mesh box = prim::box(2, 1);  // one cell a face: two triangles sharing the diagonal
+  for (const Face& f : faces) {
+    std::map<std::pair<int, int>, int> edges;  // corner pairs (as signs along right, up) -> count
+    for (std::size_t t = 0; t < box.indices.size(); t += 3) {
+      if (!near(box.vertices[box.indices[t]].normal, f.normal)) continue;
+      for (int e = 0; e < 3; ++e) {
+        const glm::vec3 a = box.vertices[box.indices[t + e]].position;
+        const glm::vec3 b = box.vertices[box.indices[t + (e + 1) % 3]].position;
+        const glm::vec2 pa(glm::dot(a, f.right), glm::dot(a, f.up)), pb(glm::dot(b, f.right), glm::dot(b, f.up));
+        if (pa.x != pb.x && pa.y != pb.y) ++edges[{pa.x < pb.x ? 1 : -1, pa.y < pb.y ? 1 : -1}];
+      }
+    }
+    // The diagonal is the one edge both triangles have; its slope says which way it runs.
+    int rising = 0, falling = 0;
+    for (const auto& [direction, count] : edges) (direction.first == direction.second ? rising : falling) += count;
+    EXPECT_EQ(rising + falling, 2) << f.name;
+    EXPECT_EQ(rising == 2, f.rising) << f.name << (f.rising ? " should rise" : " should fall");
+  }
+}
+
 }  // namespace
