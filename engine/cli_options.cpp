@@ -56,6 +56,7 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
     else if (a == "--curves") o.render.curves = true;
     else if (a == "--no-lighting") o.render.lighting = false;
     else if (a == "--no-textures") o.render.textures = false;
+    else if (a == "--mipmaps") o.render.mipmaps = true;
     else if (a == "--no-cull") o.render.cull_back_faces = false;
     else if (a == "--script") o.script = value();
     else if (a.size() > 1 && a[0] == '-') throw ArgumentError("unknown option " + a);
@@ -94,6 +95,7 @@ std::string engine_usage() {
          "  --curves          draw every Catmull-Rom path\n"
          "  --no-lighting     ignore the scene's lights\n"
          "  --no-textures     ignore the scene's textures\n"
+         "  --mipmaps         smooth distant textures (trilinear mipmaps; default: as the staff)\n"
          "  --no-cull         draw back faces too\n"
          "  --script FILE     window: replay the input script FILE (see docs/engine.md)\n"
          "  --help, --version\n";

@@ -11,6 +11,9 @@ struct RenderOptions {
   bool cull_back_faces = true;
   bool lighting = true;  // only takes effect when the scene has lights
   bool textures = true;
+  // Minification: false, bilinear from the full image, as the staff's engine samples (sharp, and
+  // aliased far away); true, trilinear from mipmaps (smooth at a distance).
+  bool mipmaps = false;
   glm::vec3 background{0.0f};
 
   bool operator==(const RenderOptions&) const = default;

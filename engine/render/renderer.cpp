@@ -149,7 +149,7 @@ FrameStats Renderer::draw_models(const anim::Frame& frame, const glm::mat4& view
     if (texture != last_texture) {
       if (texture >= 0) {
         glEnable(GL_TEXTURE_2D);
-        glBindTexture(GL_TEXTURE_2D, textures_[static_cast<std::size_t>(texture)].id());
+        textures_[static_cast<std::size_t>(texture)].bind(options.mipmaps);
       } else {
         glDisable(GL_TEXTURE_2D);
       }

@@ -5,6 +5,7 @@
 // Phases 1-3 are white wireframes on black: rasterisation differs between the staff's driver and
 // llvmpipe, so the metric is tolerant: the F-score of drawn pixels within 2 px of a drawn pixel of
 // the other image (support/image_compare.hpp). Threshold: kMinWireF below.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -21,24 +22,32 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Chosen from the measured scores (the table this test prints): the static scenes score 0.97 to
-// 1.00, since our grids split their cells along the staff's diagonal. The other diagonal alone
-// drops test_1_4 to 0.74; a mirrored model, a rotation the wrong way or a scale applied before
+// Chosen from the measured scores (the table this test prints): the static scenes score 0.988
+// (test_1_4, whose far plane clips the box) to 1.000, since every face of our grids is split
+// along the staff's diagonal. One box face split the other way drops test_2_1 to 0.974 and
+// test_2_4 to 0.967; a mirrored model, a rotation the wrong way or a scale applied before
 // instead of after a translate drops a scene far lower.
-constexpr double kMinWireF = 0.95;
-// test_3_1 is matched over the unknown time of its screenshot, and its curve is sampled
-// differently by the staff: it scores 0.86 at its best time; any wrong path or turn is far below.
-constexpr double kMinWireFAnimated = 0.83;
+constexpr double kMinWireF = 0.98;
+// test_3_1 is matched over the unknown time of its screenshot: it scores 0.987 at its best time
+// with the slides' carried-up aligned frame; with up held at world +Y (the teapot kept level) it
+// scores 0.86, and any wrong path or turn is far below.
+constexpr double kMinWireFAnimated = 0.95;
 
 // Phase 4 is filled and lit: the non-black areas must overlap (IoU) and, where both are drawn,
 // colours must be close (mean absolute channel difference, 0..255). Thresholds: kMinFillIoU and
-// kMaxMeanColourDifference (textured: the staff's texture filtering and teapot mapping differ, so
-// kMaxMeanColourDifferenceTextured). Measured on llvmpipe: IoU 0.97-0.99, colour 0.1-2.3, textured
-// 17.2; the same scenes without the global ambient of 1 or with normals not renormalised after
-// scaling differ by far more than these bounds.
-constexpr double kMinFillIoU = 0.95;
-constexpr double kMaxMeanColourDifference = 8.0;
-constexpr double kMaxMeanColourDifferenceTextured = 25.0;
+// kMaxMeanColourDifference. Measured on llvmpipe: IoU 0.978-0.993, colour 0.1-0.6; the same
+// scenes without the global ambient of 1 or with normals not renormalised after scaling differ by
+// far more than these bounds.
+constexpr double kMinFillIoU = 0.97;
+constexpr double kMaxMeanColourDifference = 2.0;
+// The textured test_4_6: pixel by pixel two samplings of one texture differ with their sub-pixel
+// phase (15.6 even now that both sample alike), so it also gets two measures that phase does not
+// move: the colour of 8x8 blocks (5.0) and the textures' sharpness, our texture_detail over the
+// staff's (1.01 sampled bilinearly as the staff does; 0.53 with mipmaps, whose blur also took the
+// pixel difference to 17.0).
+constexpr double kMaxMeanColourDifferenceTextured = 18.0;
+constexpr double kMaxBlockColourDifferenceTextured = 7.0;
+constexpr double kMinDetailRatioTextured = 0.85, kMaxDetailRatioTextured = 1.2;
 
 struct Generated {
   const char* file;
@@ -75,7 +84,8 @@ class Official : public ::testing::Test {
     std::printf("\n%-10s %9s %9s %9s %8s %8s  %s\n", "scene", "precision", "recall", "F", "ours",
                 "theirs", "note");
     for (const auto& [name, row] : table()) std::printf("%s\n", row.c_str());
-    std::printf("\n%-10s %12s %16s\n", "scene", "coverage IoU", "mean colour diff");
+    std::printf("\n%-10s %12s %16s %18s %14s\n", "scene", "coverage IoU", "mean colour diff",
+                "8x8 block diff", "detail ratio");
     for (const auto& [name, row] : fill_table()) std::printf("%s\n", row.c_str());
   }
   static std::map<std::string, std::string>& fill_table() {
@@ -93,11 +103,16 @@ class Official : public ::testing::Test {
     const cg::Image ours = renderer.render(0.0, options);
     const cg::Image theirs = staff_picture("phase_4", png);
     const auto s = cg::test::fill_score(ours, theirs);
+    const double blocks = cg::test::block_colour_difference(ours, theirs);
+    const double detail = cg::test::texture_detail(ours) / std::max(cg::test::texture_detail(theirs), 1e-9);
     char row[128];
-    std::snprintf(row, sizeof row, "%-10s %12.3f %16.1f", name.c_str(), s.coverage_iou, s.mean_colour_difference);
+    std::snprintf(row, sizeof row, "%-10s %12.3f %16.1f %18.1f %14.2f", name.c_str(), s.coverage_iou,
+                  s.mean_colour_difference, blocks, detail);
     fill_table()[name] = row;
     const double max_colour = textured ? kMaxMeanColourDifferenceTextured : kMaxMeanColourDifference;
-    if (s.coverage_iou < kMinFillIoU || s.mean_colour_difference > max_colour) {
+    const bool texture_ok = !textured || (blocks <= kMaxBlockColourDifferenceTextured &&
+                                          detail >= kMinDetailRatioTextured && detail <= kMaxDetailRatioTextured);
+    if (s.coverage_iou < kMinFillIoU || s.mean_colour_difference > max_colour || !texture_ok) {
       const fs::path out = fs::path(cg::test::binary_dir()) / "test-output" / "conformance";
       fs::create_directories(out);
       cg::write_png((out / (name + "-ours.png")).string(), ours);
@@ -105,6 +120,11 @@ class Official : public ::testing::Test {
     }
     EXPECT_GE(s.coverage_iou, kMinFillIoU) << name;
     EXPECT_LE(s.mean_colour_difference, max_colour) << name;
+    if (textured) {
+      EXPECT_LE(blocks, kMaxBlockColourDifferenceTextured) << name;
+      EXPECT_GE(detail, kMinDetailRatioTextured) << name << ": our textures are blurrier than the staff's";
+      EXPECT_LE(detail, kMaxDetailRatioTextured) << name << ": our textures are sharper than the staff's";
+    }
   }
   void SetUp() override {
     if (!cg::test::official_available())

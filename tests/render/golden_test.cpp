@@ -92,6 +92,11 @@ TEST_F(Golden, lit_with_specular_and_a_non_uniform_scale) {
 TEST_F(Golden, spot_light) { expect_golden("spot_lit", "spot_lit", 0, filled()); }
 TEST_F(Golden, eight_point_lights) { expect_golden("eight_lights", "eight_lights", 0, filled()); }
 TEST_F(Golden, textured_plane_sphere_and_box) { expect_golden("textured", "textured", 0, filled()); }
+TEST_F(Golden, textured_with_mipmaps) {
+  RenderOptions o;
+  o.mipmaps = true;  // smoother at a distance than the staff's bilinear default
+  expect_golden("textured", "textured_mipmaps", 0, o);
+}
 TEST_F(Golden, lighting_switched_off_draws_flat_colours) {
   RenderOptions o;
   o.lighting = false;

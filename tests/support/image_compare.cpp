@@ -139,6 +139,49 @@ FillScore fill_score(const Image& ours, const Image& theirs, int threshold) {
   return s;
 }
 
+double block_colour_difference(const Image& ours, const Image& theirs, int block, int threshold) {
+  if (ours.width != theirs.width || ours.height != theirs.height || block < 1) return 0.0;
+  const auto a = drawn_mask(ours, threshold), b = drawn_mask(theirs, threshold);
+  double sum = 0;
+  long blocks = 0;
+  for (int by = 0; by + block <= ours.height; by += block)
+    for (int bx = 0; bx + block <= ours.width; bx += block) {
+      double mean_a[3] = {0, 0, 0}, mean_b[3] = {0, 0, 0};
+      bool whole = true;
+      for (int y = by; y < by + block && whole; ++y)
+        for (int x = bx; x < bx + block; ++x) {
+          const std::size_t p = static_cast<std::size_t>(y) * static_cast<std::size_t>(ours.width) + static_cast<std::size_t>(x);
+          if (!a[p] || !b[p]) {
+            whole = false;
+            break;
+          }
+          for (int c = 0; c < 3; ++c) mean_a[c] += ours.pixels[p * 4 + c], mean_b[c] += theirs.pixels[p * 4 + c];
+        }
+      if (!whole) continue;
+      ++blocks;
+      for (int c = 0; c < 3; ++c) sum += std::abs(mean_a[c] - mean_b[c]) / (block * block);
+    }
+  return blocks ? sum / (3.0 * static_cast<double>(blocks)) : 0.0;
+}
+
+double texture_detail(const Image& image, int threshold) {
+  const auto drawn = drawn_mask(image, threshold);
+  const auto w = static_cast<std::size_t>(image.width);
+  auto luminance = [&](std::size_t p) {
+    return (image.pixels[p * 4] + image.pixels[p * 4 + 1] + image.pixels[p * 4 + 2]) / 3.0;
+  };
+  double sum = 0;
+  long count = 0;
+  for (int y = 1; y + 1 < image.height; ++y)
+    for (int x = 1; x + 1 < image.width; ++x) {
+      const std::size_t p = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
+      if (!drawn[p] || !drawn[p - 1] || !drawn[p + 1] || !drawn[p - w] || !drawn[p + w]) continue;
+      sum += std::abs(4 * luminance(p) - luminance(p - 1) - luminance(p + 1) - luminance(p - w) - luminance(p + w));
+      ++count;
+    }
+  return count ? sum / static_cast<double>(count) : 0.0;
+}
+
 DrawingArea staff_drawing_area(const Image& window) {
   auto luminance = [&](int x, int y) {
     const std::uint8_t* p = window.at(x, y);

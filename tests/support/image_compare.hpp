@@ -48,6 +48,16 @@ struct FillScore {
 };
 FillScore fill_score(const Image& ours, const Image& theirs, int threshold = 12);
 
+// For textured pictures, where two renders of one texture differ pixel by pixel with the
+// sub-pixel phase of their sampling however alike they look:
+//  - block_colour_difference: the mean absolute channel difference (0..255) of the two images'
+//    mean colours over `block` x `block` squares drawn in both (colour and shading, not phase);
+//  - texture_detail: the mean absolute Laplacian of luminance (0..1020) over the drawn pixels of
+//    one image, with their four neighbours drawn too (how sharp the textures are: mipmapped
+//    minification halves it).
+double block_colour_difference(const Image& ours, const Image& theirs, int block = 8, int threshold = 12);
+double texture_detail(const Image& image, int threshold = 12);
+
 // The staff screenshots are whole windows, usually 514x544 with the drawing area at (1, 31), but
 // some were cut a few pixels differently (test_2_2 is 515 wide, test_2_3 540 high and starts at
 // row 30, test_2_4 has no left frame). Finds the drawing area's top-left corner: below the white
