@@ -72,6 +72,7 @@ done
 "$gen" --indexed cone 0.2 0.9 12 1 marker_cone.3d >/dev/null
 "$gen" --indexed cylinder 0.05 0.8 8 1 marker_rod.3d >/dev/null
 "$gen" --indexed sphere 1 32 16 tex_sphere.3d >/dev/null
+"$gen" --indexed sphere 1 12 8 ball.3d >/dev/null
 "$figtool" checker uv.png
 cp "$build/examples/earth.png" earth.png
 
@@ -122,35 +123,35 @@ for level in 1 2 4 10 20; do
     '<rotate angle="-90" x="1" y="0" z="0" />'
 done
 
-# The path figure: eight copies of one aligned Catmull-Rom path; copy k has period 8/k s, so at
+# The path figures: eight copies of one aligned Catmull-Rom path; copy k has period 8/k s, so at
 # t = 1 s copy k is k/8 of a lap along. Each copy carries its frame: a red cone along the model's
-# X (the tangent), a green rod along Y (up), a blue rod along Z.
-{
-  cat <<'EOF'
+# X (the tangent), a green rod along Y (the carried up), a blue rod along Z.
+# path_frames_scene OUT.xml "CAMX CAMY CAMZ" "LOOKX LOOKY LOOKZ" MARKER-SCALE POINT-XML
+path_frames_scene() {
+  local out=$1 size=$4 points=$5
+  read -r px py pz <<<"$2"
+  read -r lx ly lz <<<"$3"
+  {
+    cat <<EOF
 <!-- Written by report/make-figures.sh. Render at t = 1 with curves drawn. -->
 <world>
     <window width="512" height="384" />
     <camera>
-        <position x="1.5" y="5.5" z="6.5" />
-        <lookAt x="0" y="-0.2" z="0" />
+        <position x="$px" y="$py" z="$pz" />
+        <lookAt x="$lx" y="$ly" z="$lz" />
         <up x="0" y="1" z="0" />
         <projection fov="50" near="0.1" far="100" />
     </camera>
     <group>
 EOF
-  for k in 1 2 3 4 5 6 7 8; do
-    period=$(awk -v k=$k 'BEGIN { printf "%g", 8 / k }')
-    cat <<EOF
+    for k in 1 2 3 4 5 6 7 8; do
+      period=$(awk -v k=$k 'BEGIN { printf "%g", 8 / k }')
+      cat <<EOF
         <group>
             <transform>
-                <translate time="$period" align="true">
-                    <point x="4" y="0" z="0" />
-                    <point x="1.5" y="1.5" z="3" />
-                    <point x="-2" y="0" z="3" />
-                    <point x="-4" y="-1" z="0" />
-                    <point x="-1.5" y="0.5" z="-3" />
-                    <point x="2" y="-1.5" z="-3" />
+                <translate time="$period" align="true">$points
                 </translate>
+                <scale x="$size" y="$size" z="$size" />
             </transform>
             <group>
                 <transform><rotate angle="-90" x="0" y="0" z="1" /></transform>
@@ -166,12 +167,56 @@ EOF
             </group>
         </group>
 EOF
-  done
-  cat <<'EOF'
+    done
+    cat <<'EOF'
     </group>
 </world>
 EOF
-} >"$scenes/path_frames.xml"
+  } >"$out"
+}
+path_frames_scene "$scenes/path_frames.xml" "1.5 5.5 6.5" "0 -0.2 0" 1 '
+                    <point x="4" y="0" z="0" />
+                    <point x="1.5" y="1.5" z="3" />
+                    <point x="-2" y="0" z="3" />
+                    <point x="-4" y="-1" z="0" />
+                    <point x="-1.5" y="0.5" z="-3" />
+                    <point x="2" y="-1.5" z="-3" />'
+# The loop of the staff's test_3_1 (its four points), seen from the direction of its camera.
+path_frames_scene "$scenes/path_frames_test_3_1.xml" "12 19 10" "0 4.5 0" 2 '
+                    <point x="0" y="0" z="4" />
+                    <point x="4" y="0" z="0" />
+                    <point x="0" y="0" z="-4" />
+                    <point x="-4" y="10" z="0" />'
+
+# Framing a file without <camera>: an old-dialect solar system (a wide orbit with a moon around
+# its planet, an eccentric aligned comet), drawn at four times by the camera the loader made.
+cat >"$scenes/no_camera.xml" <<'EOF'
+<!-- Written by report/make-figures.sh. The old dialect: no camera; the engine frames it. -->
+<scene>
+    <group><models><model file="ball.3d" /></models></group>
+    <group>
+        <translate time="40">
+            <point X="12" Y="0" Z="0" /><point X="0" Y="0" Z="12" /><point X="-12" Y="0" Z="0" /><point X="0" Y="0" Z="-12" />
+        </translate>
+        <rotate time="3" axisX="0.2" axisY="1" axisZ="0" />
+        <scale X="0.6" Y="0.6" Z="0.6" />
+        <models><model file="ball.3d" /></models>
+        <group>
+            <rotate time="5" axisY="1" />
+            <translate X="3" />
+            <scale X="0.3" Y="0.3" Z="0.3" />
+            <models><model file="ball.3d" /></models>
+        </group>
+    </group>
+    <group>
+        <translate time="90" align="true">
+            <point X="20" Y="2" Z="0" /><point X="0" Y="4" Z="6" /><point X="-8" Y="0" Z="0" /><point X="0" Y="-3" Z="-6" />
+        </translate>
+        <scale X="0.5" Y="0.5" Z="2" />
+        <models><model file="ball.3d" /></models>
+    </group>
+</scene>
+EOF
 
 # Texture mappings: a (u, v) test image on each kind of surface; the Earth on a sphere.
 cat >"$scenes/textures.xml" <<'EOF'
@@ -226,7 +271,13 @@ for level in 1 2 4 10 20; do
     "$tmp/teapot_$level-lit.png" "wireframe" "$tmp/teapot_$level-wire.png"
 done
 render "$scenes/path_frames.xml" "$figures/path-frames.png" --time 1 --curves
+render "$scenes/path_frames_test_3_1.xml" "$figures/path-frames-test-3-1.png" --time 1 --curves --axes
 render "$scenes/textures.xml" "$figures/textures.png"
+for t in 0 10 20 30; do
+  render "$scenes/no_camera.xml" "$tmp/no_camera_$t.png" --size 256x256 --time "$t" --curves --axes
+done
+"$figtool" montage "$figures/no-camera-framing.png" 4 "t = 0 s" "$tmp/no_camera_0.png" "t = 10 s" \
+  "$tmp/no_camera_10.png" "t = 20 s" "$tmp/no_camera_20.png" "t = 30 s" "$tmp/no_camera_30.png"
 cp uv.png "$figures/uv-test-image.png"
 
 # The solar system, from the folder where the build put its models and textures.
@@ -369,6 +420,61 @@ else
     "$figtool" montage "$figures/staff-phase-$phase.png" 3 "${cells[@]}"
   done
   say "ours beside the staff's screenshots (local only): $work/side-by-side/"
+
+  # --- the staff's recording of test_3_1: how far its teapot rolls, against ours ----------------
+  # test_3_1.mp4 is 960x540 at 30 fps, 6.4 s of a full-screen window whose drawing area is the
+  # 937x534 at (23, 6) (the axes cross at its centre). Its scene time is found by matching our
+  # render of the first frame over the scene's 30 s cycle; then, at 13 frames half a second
+  # apart, the roll that matches best: our teapot turned by PHI about its tangent (a rotate about
+  # X right after the aligned translate), PHI in 3-degree steps. Only numbers are kept.
+  video=$official/phase_3/test_3_1.mp4
+  if ! command -v ffmpeg >/dev/null || [ ! -f "$video" ]; then
+    say "no ffmpeg or no test_3_1.mp4: the staff recording's roll is not measured (data/staff-video-roll.tsv stays)"
+  else
+    rec=$work/recording
+    rm -rf "$rec" && mkdir -p "$rec"
+    for i in $(seq 0 12); do
+      ffmpeg -loglevel error -y -i "$video" -vf "select=eq(n\,$((15 * i)))" -vframes 1 "$rec/video_$i.png"
+    done
+    area=(23 6 937 534)
+    shoot() {  # SCENE OUT T FRAMES FPS
+      "$engine" "$1" --headless --size 937x534 --wireframe --axes --curves --time "$3" --frames "$4" --fps "$5" \
+        --output "$2" >/dev/null
+    }
+    best_of() { sort -k2 -n -r | head -1 | cut -d' ' -f1; }  # the render with the highest F
+    shoot test_3_1.xml "$rec/coarse.png" 0 300 10
+    k=$("$figtool" wirescore "$rec/video_0.png" "${area[@]}" "$rec"/coarse_*.png | best_of | sed 's/.*_0*\([0-9][0-9]*\)\.png/\1/')
+    start=$(awk -v k="${k:-0}" 'BEGIN { printf "%.2f", k / 10 - 0.1 }')
+    shoot test_3_1.xml "$rec/fine.png" "$start" 11 50
+    k=$("$figtool" wirescore "$rec/video_0.png" "${area[@]}" "$rec"/fine_*.png | best_of | sed 's/.*_0*\([0-9][0-9]*\)\.png/\1/')
+    t0=$(awk -v s="$start" -v k="${k:-0}" 'BEGIN { printf "%.2f", s + k / 50 }')
+    for phi in $(seq -45 3 45); do
+      sed "s#</translate>#</translate><rotate angle=\"$phi\" x=\"1\" y=\"0\" z=\"0\" />#" test_3_1.xml >"roll_$phi.xml"
+      shoot "roll_$phi.xml" "$rec/roll_$phi.png" "$t0" 13 2
+      rm -f "roll_$phi.xml"
+    done
+    roll=$build/report-tools/roll
+    "${CXX:-c++}" -O2 -std=c++20 -w -I"$root/engine" -I"$root/common/include" "$root/report/tools/roll.cpp" \
+      "$root/engine/anim/path_frames.cpp" "$root/common/src/catmull_rom.cpp" -o "$roll"
+    period=$(sed -n 's/.*<translate time *= *"\([^"]*\)".*/\1/p' test_3_1.xml | head -1)
+    points=$(sed -n 's/.*<point x *= *"\([^"]*\)" *y *= *"\([^"]*\)" *z *= *"\([^"]*\)".*/\1,\2,\3/p' test_3_1.xml | tr '\n' ' ')
+    {
+      echo "# The staff's recording of test_3_1 (test_3_1.mp4) against our render, written by make-figures.sh."
+      echo "# Columns: recording s, scene s (matched), lap fraction, ours against a level frame (deg),"
+      echo "# the staff's against ours (deg: the turn about the tangent that matches best), the staff's against a level frame (deg)."
+      for i in $(seq 0 12); do
+        ii=$(printf %04d "$i")
+        phi=$("$figtool" wirescore "$rec/video_$i.png" "${area[@]}" "$rec"/roll_*_"$ii".png | best_of |
+              sed 's/.*roll_\(-*[0-9]*\)_.*/\1/')
+        t=$(awk -v a="$t0" -v i="$i" 'BEGIN { printf "%.2f", a + i / 2 }')
+        # shellcheck disable=SC2086
+        read -r _ f ours < <("$roll" "$period" $points -- "$t")
+        awk -v v="$i" -v t="$t" -v f="$f" -v o="$ours" -v p="$phi" \
+          'BEGIN { printf "%.1f\t%s\t%s\t%s\t%d\t%.0f\n", v / 2, t, f, o, p, o + p }'
+      done
+    } >"$data/staff-video-roll.tsv"
+    say "the staff recording's roll: report/data/staff-video-roll.tsv (scene time of its first frame $t0 s)"
+  fi
 fi
 
 say "figures in report/figures, numbers in report/data"

@@ -16,6 +16,7 @@ packages=(
   xvfb xauth xdotool                        # driving the real window in tests
   clang libclang-rt-14-dev                  # libFuzzer targets (scripts/fuzz.sh)
   time                                      # /usr/bin/time -v: peak memory in bench/
+  ffmpeg                                    # frames of the staff's test_3_1.mp4 (report/make-figures.sh)
 )
 
 missing=()

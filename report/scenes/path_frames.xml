@@ -18,6 +18,7 @@
                     <point x="-1.5" y="0.5" z="-3" />
                     <point x="2" y="-1.5" z="-3" />
                 </translate>
+                <scale x="1" y="1" z="1" />
             </transform>
             <group>
                 <transform><rotate angle="-90" x="0" y="0" z="1" /></transform>
@@ -42,6 +43,7 @@
                     <point x="-1.5" y="0.5" z="-3" />
                     <point x="2" y="-1.5" z="-3" />
                 </translate>
+                <scale x="1" y="1" z="1" />
             </transform>
             <group>
                 <transform><rotate angle="-90" x="0" y="0" z="1" /></transform>
@@ -66,6 +68,7 @@
                     <point x="-1.5" y="0.5" z="-3" />
                     <point x="2" y="-1.5" z="-3" />
                 </translate>
+                <scale x="1" y="1" z="1" />
             </transform>
             <group>
                 <transform><rotate angle="-90" x="0" y="0" z="1" /></transform>
@@ -90,6 +93,7 @@
                     <point x="-1.5" y="0.5" z="-3" />
                     <point x="2" y="-1.5" z="-3" />
                 </translate>
+                <scale x="1" y="1" z="1" />
             </transform>
             <group>
                 <transform><rotate angle="-90" x="0" y="0" z="1" /></transform>
@@ -114,6 +118,7 @@
                     <point x="-1.5" y="0.5" z="-3" />
                     <point x="2" y="-1.5" z="-3" />
                 </translate>
+                <scale x="1" y="1" z="1" />
             </transform>
             <group>
                 <transform><rotate angle="-90" x="0" y="0" z="1" /></transform>
@@ -138,6 +143,7 @@
                     <point x="-1.5" y="0.5" z="-3" />
                     <point x="2" y="-1.5" z="-3" />
                 </translate>
+                <scale x="1" y="1" z="1" />
             </transform>
             <group>
                 <transform><rotate angle="-90" x="0" y="0" z="1" /></transform>
@@ -162,6 +168,7 @@
                     <point x="-1.5" y="0.5" z="-3" />
                     <point x="2" y="-1.5" z="-3" />
                 </translate>
+                <scale x="1" y="1" z="1" />
             </transform>
             <group>
                 <transform><rotate angle="-90" x="0" y="0" z="1" /></transform>
@@ -186,6 +193,7 @@
                     <point x="-1.5" y="0.5" z="-3" />
                     <point x="2" y="-1.5" z="-3" />
                 </translate>
+                <scale x="1" y="1" z="1" />
             </transform>
             <group>
                 <transform><rotate angle="-90" x="0" y="0" z="1" /></transform>

@@ -9,6 +9,11 @@
 //       drawn at the size of the first one (nearest-neighbour), so give images of one size.
 //   figtool crop IN.png OUT.png X Y W H
 //       The W x H rectangle of IN whose top-left pixel is (X, Y) (less where IN ends sooner).
+//   figtool wirescore FRAME.png X Y W H RENDER.png [RENDER.png ...]
+//       For line drawings (wireframes): the F-score of each W x H RENDER against the W x H area of
+//       FRAME at (X, Y), one "RENDER F" line each. A pixel is drawn when a channel is above 40;
+//       precision is the share of the render's drawn pixels within 2 px (8-neighbour steps) of
+//       one of the frame's, recall the same the other way, F their harmonic mean.
 //   figtool checker OUT.png
 //       A 256 x 256 texture test image: 8 x 8 cells, red grows with u (left to right), green with
 //       v (bottom to top: the top row is v = 1), labelled, so a mapping's orientation shows.
@@ -227,6 +232,62 @@ int checker(const std::string& out) {
   return c.save(out) ? 0 : 1;
 }
 
+// Drawn pixels of the W x H area at (x0, y0), and each pixel's step distance (capped at 3) to
+// the nearest drawn one.
+struct Lines {
+  std::vector<char> drawn;
+  std::vector<int> distance;
+};
+
+bool read_lines(const std::string& path, int x0, int y0, int w, int h, Lines& out) {
+  int iw = 0, ih = 0, n = 0;
+  unsigned char* p = stbi_load(path.c_str(), &iw, &ih, &n, 3);
+  if (!p) return std::fprintf(stderr, "figtool: cannot read %s\n", path.c_str()), false;
+  out.drawn.assign(static_cast<std::size_t>(w) * h, 0);
+  out.distance.assign(out.drawn.size(), 3);
+  std::vector<std::size_t> queue;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (x + x0 >= iw || y + y0 >= ih) continue;
+      const unsigned char* q = p + 3 * (static_cast<std::size_t>(y + y0) * iw + (x + x0));
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      if (q[0] > 40 || q[1] > 40 || q[2] > 40) out.drawn[i] = 1, out.distance[i] = 0, queue.push_back(i);
+    }
+  stbi_image_free(p);
+  for (std::size_t k = 0; k < queue.size(); ++k) {  // breadth first: distances in steps
+    const std::size_t i = queue[k];
+    const int x = static_cast<int>(i % w), y = static_cast<int>(i / w), d = out.distance[i];
+    if (d >= 2) continue;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+        const std::size_t j = static_cast<std::size_t>(ny) * w + nx;
+        if (out.distance[j] > d + 1) out.distance[j] = d + 1, queue.push_back(j);
+      }
+  }
+  return true;
+}
+
+int wirescore(const std::string& frame, int x0, int y0, int w, int h, const std::vector<std::string>& renders) {
+  Lines theirs;
+  if (w <= 0 || h <= 0 || !read_lines(frame, x0, y0, w, h, theirs)) return 1;
+  for (const std::string& r : renders) {
+    Lines ours;
+    if (!read_lines(r, 0, 0, w, h, ours)) return 1;
+    long n_ours = 0, n_theirs = 0, hit_ours = 0, hit_theirs = 0;
+    for (std::size_t i = 0; i < ours.drawn.size(); ++i) {
+      if (ours.drawn[i]) ++n_ours, hit_ours += theirs.distance[i] <= 2;
+      if (theirs.drawn[i]) ++n_theirs, hit_theirs += ours.distance[i] <= 2;
+    }
+    const double precision = n_ours ? static_cast<double>(hit_ours) / n_ours : 0;
+    const double recall = n_theirs ? static_cast<double>(hit_theirs) / n_theirs : 0;
+    const double f = precision + recall > 0 ? 2 * precision * recall / (precision + recall) : 0;
+    std::printf("%s %.4f\n", r.c_str(), f);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -236,12 +297,16 @@ int main(int argc, char** argv) {
   if (a.size() == 7 && a[0] == "crop")
     return crop(a[1], a[2], std::atoi(a[3].c_str()), std::atoi(a[4].c_str()), std::atoi(a[5].c_str()),
                 std::atoi(a[6].c_str()));
+  if (a.size() >= 7 && a[0] == "wirescore")
+    return wirescore(a[1], std::atoi(a[2].c_str()), std::atoi(a[3].c_str()), std::atoi(a[4].c_str()),
+                     std::atoi(a[5].c_str()), std::vector<std::string>(a.begin() + 6, a.end()));
   if (a.size() >= 5 && a[0] == "montage" && a.size() % 2 == 1)
     return montage(a[1], std::atoi(a[2].c_str()), std::vector<std::string>(a.begin() + 3, a.end()));
   std::fprintf(stderr,
                "usage: figtool bars OUT.png DATA.tsv\n"
                "       figtool montage OUT.png COLUMNS CAPTION IMAGE [CAPTION IMAGE ...]\n"
                "       figtool crop IN.png OUT.png X Y W H\n"
+               "       figtool wirescore FRAME.png X Y W H RENDER.png [RENDER.png ...]\n"
                "       figtool checker OUT.png\n");
   return 2;
 }
