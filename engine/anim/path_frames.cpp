@@ -110,7 +110,7 @@ glm::mat3 PathFrames::at(double f, const CurveSample& sample) const {
   const glm::vec3 x = unit_tangent(sample, f);
   const glm::vec3 carried =
       double_reflection(before.position, before.tangent, up_[static_cast<std::size_t>(k)], sample.position, x);
-  const glm::vec3 y = turn_about(carried, x, twist_ * static_cast<float>(f));
+  const glm::vec3 y = twist_ != 0.0f ? turn_about(carried, x, twist_ * static_cast<float>(f)) : carried;
   return glm::mat3(x, y, glm::cross(x, y));
 }
 
