@@ -16,6 +16,7 @@
 #include "cg/text.hpp"
 #include "scene/scene.hpp"
 #include "support/paths.hpp"
+#include "support/rotation_checks.hpp"
 
 namespace {
 
@@ -110,14 +111,7 @@ TEST(Anim, timed_translate_passes_through_every_point_at_k_period_over_n) {
   }
 }
 
-bool orthonormal(const glm::mat3& m, float tol) {
-  for (int i = 0; i < 3; ++i) {
-    if (std::abs(glm::length(m[i]) - 1.0f) > tol) return false;
-    for (int j = i + 1; j < 3; ++j)
-      if (std::abs(glm::dot(m[i], m[j])) > tol) return false;
-  }
-  return std::abs(glm::determinant(m) - 1.0f) < tol;  // right-handed: no mirror
-}
+using cg::test::orthonormal;
 
 TEST(Anim, aligned_frame_is_orthonormal_everywhere_along_test_3_1s_path) {
   SKIP_WITHOUT_OFFICIAL();

@@ -11,6 +11,7 @@
 #include "anim/evaluate.hpp"
 #include "anim/path_frames.hpp"
 #include "cg/catmull_rom.hpp"
+#include "support/rotation_checks.hpp"
 
 namespace {
 
@@ -30,14 +31,7 @@ bool finite(const glm::mat3& m) {
   return true;
 }
 
-bool orthonormal(const glm::mat3& m, float tol) {
-  for (int i = 0; i < 3; ++i) {
-    if (std::abs(glm::length(m[i]) - 1.0f) > tol) return false;
-    for (int j = i + 1; j < 3; ++j)
-      if (std::abs(glm::dot(m[i], m[j])) > tol) return false;
-  }
-  return std::abs(glm::determinant(m) - 1.0f) < tol;  // right-handed: no mirror
-}
+using cg::test::orthonormal;
 
 // The angle (radians) between unit vectors, from their chord: exact near 0, where acos of a
 // float dot product cannot resolve less than ~3e-4.
