@@ -10,12 +10,12 @@ namespace {
 
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-// `r` made unit and perpendicular to the unit `x`; `fallback` (already so) where that is not
-// possible.
-glm::vec3 across(glm::vec3 r, glm::vec3 x, glm::vec3 fallback) {
+// `r` made unit and perpendicular to the unit `x`; where that is not possible, the up that one
+// step of the slides' rule gives from `previous`.
+glm::vec3 across(glm::vec3 r, glm::vec3 x, glm::vec3 previous) {
   r -= glm::dot(r, x) * x;
   const float len = glm::length(r);
-  return len > 1e-6f && std::isfinite(len) ? r / len : fallback;
+  return len > 1e-6f && std::isfinite(len) ? r / len : align_frame(x, previous)[1];
 }
 
 // The frame at (x1, t1) carried from (x0, t0, r0) by double reflection: reflect in the plane
@@ -33,7 +33,7 @@ glm::vec3 double_reflection(glm::vec3 x0, glm::vec3 t0, glm::vec3 r0, glm::vec3 
   const glm::vec3 v2 = t1 - t;
   const float c2 = glm::dot(v2, v2);
   if (c2 > 0.0f) r -= (2.0f / c2) * glm::dot(v2, r) * v2;
-  return across(r, t1, align_frame(t1, r0)[1]);
+  return across(r, t1, r0);
 }
 
 // r turned by `radians` about the unit x it is perpendicular to.
@@ -66,18 +66,19 @@ PathFrames::PathFrames(std::span<const glm::vec3> points) : points_(points.begin
   tiny_ = extent * 1e-6f;
 
   const int steps = static_cast<int>(std::max<std::size_t>(points_.size(), 1)) * kStepsPerSegment;
-  up_.resize(static_cast<std::size_t>(steps));
+  steps_.resize(static_cast<std::size_t>(steps));
   Point p = point(0.0);
-  up_[0] = align_frame(p.tangent, glm::vec3(0.0f, 1.0f, 0.0f))[1];  // the slides' first step
-  glm::vec3 r = up_[0];
+  const glm::vec3 up0 = align_frame(p.tangent, glm::vec3(0.0f, 1.0f, 0.0f))[1];  // the slides' first step
+  glm::vec3 r = up0;
+  steps_[0] = {p, up0};
   for (int k = 1; k <= steps; ++k) {
     const Point next = point(k == steps ? 0.0 : static_cast<double>(k) / steps);
     r = double_reflection(p.position, p.tangent, r, next.position, next.tangent);
     p = next;
-    if (k < steps) up_[static_cast<std::size_t>(k)] = r;
+    if (k < steps) steps_[static_cast<std::size_t>(k)] = {p, r};
   }
-  // Back at lap fraction 0 with the same tangent: r is up_[0] turned by the twist about it.
-  twist_ = std::atan2(glm::dot(glm::cross(r, up_[0]), p.tangent), glm::dot(r, up_[0]));
+  // Back at lap fraction 0 with the same tangent: r is the first up turned by the twist about it.
+  twist_ = std::atan2(glm::dot(glm::cross(r, up0), p.tangent), glm::dot(r, up0));
   if (!std::isfinite(twist_)) twist_ = 0.0f;
 }
 
@@ -106,10 +107,9 @@ glm::mat3 PathFrames::at(double lap_fraction) const {
 glm::mat3 PathFrames::at(double f, const CurveSample& sample) const {
   const int steps = this->steps();
   const int k = std::min(static_cast<int>(f * steps), steps - 1);
-  const Point before = point(static_cast<double>(k) / steps);
+  const Step& before = steps_[static_cast<std::size_t>(k)];
   const glm::vec3 x = unit_tangent(sample, f);
-  const glm::vec3 carried =
-      double_reflection(before.position, before.tangent, up_[static_cast<std::size_t>(k)], sample.position, x);
+  const glm::vec3 carried = double_reflection(before.at.position, before.at.tangent, before.up, sample.position, x);
   const glm::vec3 y = twist_ != 0.0f ? turn_about(carried, x, twist_ * static_cast<float>(f)) : carried;
   return glm::mat3(x, y, glm::cross(x, y));
 }

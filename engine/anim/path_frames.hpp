@@ -36,8 +36,11 @@ class PathFrames {
  public:
   // Integration steps per segment of the loop (a segment runs between two consecutive points).
   // The staff's engine at 60 frames a second takes 150 per segment of test_3_1; double
-  // reflection at 32 agrees with the slides' rule carried in 200 000 steps a lap to 2e-5 rad there.
-  static constexpr int kStepsPerSegment = 32;
+  // reflection (fourth order) at 16 agrees with the slides' rule carried in 200 000 steps a lap to
+  // 2e-5 rad there (the rule's own float rounding; 8 steps give 5e-5, 4 give 2e-4). Each step
+  // keeps its point, tangent and up (36 bytes: 2.3 KB for test_3_1's loop), so a query evaluates
+  // the curve only where it is asked.
+  static constexpr int kStepsPerSegment = 16;
 
   explicit PathFrames(std::span<const glm::vec3> points);
 
@@ -55,7 +58,7 @@ class PathFrames {
   // Radians the carried frame has turned about the tangent after one lap (before spreading);
   // 0 for a planar loop.
   float leftover_twist() const { return twist_; }
-  int steps() const { return static_cast<int>(up_.size()); }
+  int steps() const { return static_cast<int>(steps_.size()); }
 
  private:
   struct Point {
@@ -65,9 +68,16 @@ class PathFrames {
   Point point(double lap_fraction) const;
   glm::vec3 unit_tangent(const CurveSample& sample, double lap_fraction) const;
 
+  // Lap fraction k / steps: where the curve is, its unit tangent, and the carried Y there
+  // (before the twist is spread).
+  struct Step {
+    Point at;
+    glm::vec3 up;
+  };
+
   std::vector<glm::vec3> points_;
-  float tiny_ = 0.0f;             // derivatives shorter than this count as zero
-  std::vector<glm::vec3> up_;     // the carried Y at lap fraction k / steps, before spreading
+  float tiny_ = 0.0f;         // derivatives shorter than this count as zero
+  std::vector<Step> steps_;
   float twist_ = 0.0f;
 };
 
