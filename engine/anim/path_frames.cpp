@@ -106,7 +106,8 @@ glm::mat3 PathFrames::at(double lap_fraction) const {
 
 glm::mat3 PathFrames::at(double f, const CurveSample& sample) const {
   const int steps = this->steps();
-  const int k = std::min(static_cast<int>(f * steps), steps - 1);
+  const double scaled = f * steps;  // NaN or out of [0, 1) (a caller's slip) still picks a step
+  const int k = scaled >= 0.0 ? static_cast<int>(std::min(scaled, static_cast<double>(steps - 1))) : 0;
   const Step& before = steps_[static_cast<std::size_t>(k)];
   const glm::vec3 x = unit_tangent(sample, f);
   const glm::vec3 carried = double_reflection(before.at.position, before.at.tangent, before.up, sample.position, x);
