@@ -20,6 +20,7 @@ packages=(
   nlohmann-json3-dev                        # glTF JSON (export and import)
   libtinygltf-dev                           # reading glTF models (<model file="x.glb">)
   libassimp-dev                             # reading PLY, STL and OBJ-with-materials models
+  ffmpeg                                    # frames of the staff's test_3_1.mp4 (report/make-figures.sh)
 )
 # node and npm run the Khronos glTF-Validator in the tests (tests/gltf_validator). A node already
 # installed (from any source, which may bundle its own npm) is kept.

@@ -14,6 +14,9 @@ struct RenderOptions {
   bool lighting = true;  // only takes effect when the scene has lights
   bool textures = true;
   bool frustum_culling = true;  // skip models whose bounding sphere is outside the view frustum
+  // Minification: false, bilinear from the full image, as the staff's engine samples (sharp, and
+  // aliased far away); true, trilinear from mipmaps (smooth at a distance).
+  bool mipmaps = false;
   glm::vec3 background{0.0f};
   std::uint32_t lights_off = 0;  // bit i set: the scene's light i is switched off (the panel)
 
