@@ -195,13 +195,8 @@ Bounds world_bounds(const scene::Scene& scene, double t) {
   Bounds b;
   const Frame frame = evaluate(scene, t);
   for (const DrawItem& item : frame.items) {
-    const Bounds& local = scene.meshes[item.mesh].bounds;
-    if (local.empty) continue;
-    for (int c = 0; c < 8; ++c) {
-      const glm::vec3 p((c & 1) ? local.max.x : local.min.x, (c & 2) ? local.max.y : local.min.y,
-                        (c & 4) ? local.max.z : local.min.z);
-      b.add(glm::vec3(item.world * glm::vec4(p, 1.0f)));
-    }
+    const Bounds moved = transformed(scene.meshes[item.mesh].bounds, item.world);
+    if (!moved.empty) b.add(moved.min), b.add(moved.max);
   }
   return b;
 }

@@ -20,12 +20,6 @@ glm::vec3 corner(const Bounds& b, int c) {
   return {(c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y, (c & 4) ? b.max.z : b.min.z};
 }
 
-Bounds transformed(const Bounds& b, const glm::mat4& m) {
-  Bounds out;
-  for (int c = 0; c < 8; ++c) out.add(glm::vec3(m * glm::vec4(corner(b, c), 1.0f)));
-  return out;
-}
-
 // Every point of b turned any angle about the unit `axis` through the origin. A turned box is the
 // hull of its turned corners, so the boxes of the corners' circles hold it at every angle.
 Bounds swept_about(const Bounds& b, glm::vec3 axis) {
@@ -63,7 +57,7 @@ Bounds through(const Bounds& b, const scene::Transform& tr) {
     return swept_about(b, len > 0.0f ? spin->axis / len : glm::vec3(0.0f, 1.0f, 0.0f));
   }
   if (const auto* path = std::get_if<scene::TimedTranslate>(&tr.op)) return swept_along(b, *path);
-  return transformed(b, transform_matrix(tr, 0.0));
+  return cg::transformed(b, transform_matrix(tr, 0.0));
 }
 
 }  // namespace

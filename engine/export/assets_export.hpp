@@ -10,10 +10,11 @@
 namespace cg::gltf_export {
 
 // The sampler the engine's textures are drawn with (render/gpu_texture.cpp; a render test checks
-// that they agree): repeat both ways, linear magnification, trilinear minification.
+// that they agree): repeat both ways, bilinear magnification and minification from the full image
+// (the engine's default, as the staff's engine samples; --mipmaps is a viewing choice, not exported).
 inline constexpr int kWrap = 10497;       // GL_REPEAT
 inline constexpr int kMagFilter = 9729;   // GL_LINEAR
-inline constexpr int kMinFilter = 9987;   // GL_LINEAR_MIPMAP_LINEAR
+inline constexpr int kMinFilter = 9729;   // GL_LINEAR
 
 class AssetExporter {
  public:

@@ -84,7 +84,7 @@ TEST(GltfSampler, the_exported_sampler_is_the_one_textures_are_drawn_with) {
   image.width = image.height = 4;
   image.pixels.assign(64, 128);
   const cg::render::GpuTexture texture(image);
-  glBindTexture(GL_TEXTURE_2D, texture.id());
+  texture.bind(/*use_mipmaps=*/false);  // as the renderer binds it by default
   GLint wrap_s = 0, wrap_t = 0, mag = 0, min = 0;
   glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, &wrap_s);
   glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, &wrap_t);
