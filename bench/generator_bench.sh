@@ -1,42 +1,46 @@
 #!/usr/bin/env bash
-# Generator benchmark: times `generator` on sphere 1 1000 1000, box 2 500 and the teapot at
-# tessellation 100, each as a triangle list and --indexed, and reads each file back with
-# bench_model_read_bench. Prints a Markdown table: wall time, MB written, MB/s, peak RSS.
-# Usage: bench/generator_bench.sh [build-folder]   (default: build)
+# Generator benchmark: `generator` against two baselines, run in turn (A B C A B C ...) by
+# bench/tools/in_turn, so that every ratio compares runs that saw the same machine load:
+#   course - bench/tools/course_writer: the same mesh written as course generators write it
+#            (std::ofstream <<, one vertex a line),
+#   raw    - bench/tools/raw_write: the same number of bytes written raw (the file system's floor).
+# Cases: the indexed and the triangle-list sphere 1 1000 1000, and the staff's small sphere
+# 1 10 10 in both forms. Prints one Markdown table a case: median wall, user and system times,
+# page faults, and each command's time over the generator's (median of the rounds' ratios, with
+# min-max), then the load average and the machine.
+# Usage: bench/generator_bench.sh [build-folder] [rounds]   (defaults: build, 7; small cases 31)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
+rounds=${2:-7}
 generator=$build/generator/generator
-reader=$build/bench/bench_model_read_bench
-[ -x "$generator" ] || { echo "generator_bench: no $generator (build first)" >&2; exit 1; }
-[ -x /usr/bin/time ] || { echo "generator_bench: /usr/bin/time missing (scripts/install-deps.sh installs it)" >&2; exit 1; }
+tools=$build/bench
+for exe in "$generator" "$tools/in_turn" "$tools/course_writer" "$tools/raw_write"; do
+  [ -x "$exe" ] || { echo "generator_bench: no $exe (build first)" >&2; exit 1; }
+done
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cases=(
-  "sphere 1 1000 1000"
-  "--indexed sphere 1 1000 1000"
-  "box 2 500"
-  "--indexed box 2 500"
-  "patch $root/examples/teapot.patch 100"
-)
-echo "| command | wall s | MB written | MB/s | peak RSS MB | read s | read MB/s |"
-echo "|---|---|---|---|---|---|---|"
-n=0
-for c in "${cases[@]}"; do
-  n=$((n + 1))
-  out=$work/model_$n.3d
-  # shellcheck disable=SC2086
-  /usr/bin/time -v -o "$work/time_$n" "$generator" $c "$out" > "$work/stdout_$n"
-  file=$(sed -n 's/^wrote \(.*\): .*/\1/p' "$work/stdout_$n")
-  wall=$(awk -F': ' '/Elapsed \(wall clock\)/ {n = split($2, p, ":"); s = 0; for (i = 1; i <= n; i++) s = s * 60 + p[i]; print s}' "$work/time_$n")
-  rss_kb=$(awk -F': ' '/Maximum resident set size/ {print $2}' "$work/time_$n")
-  bytes=$(stat -c %s "$file")
-  read_line=$("$reader" "$file")
-  read_s=$(echo "$read_line" | sed -n 's/.*: \([0-9.]*\) s, .*/\1/p')
-  read_rate=$(echo "$read_line" | sed -n 's/.* \([0-9]*\) MB\/s.*/\1/p')
-  label=${c/$root\//}
-  awk -v c="$label" -v w="$wall" -v b="$bytes" -v r="$rss_kb" -v rs="$read_s" -v rr="$read_rate" \
-    'BEGIN { printf "| `%s` | %.2f | %.1f | %.0f | %.1f | %.3f | %s |\n", c, w, b / 1e6, (w > 0 ? b / 1e6 / w : 0), r / 1024, rs, rr }'
-  rm -f "$file"
-done
+
+# case_in_turn ROUNDS [--indexed] ARGS...: one table for `generator [--indexed] ARGS FILE`.
+case_in_turn() {
+  local n=$1
+  shift
+  local ours=$work/ours.3d course=$work/course.3d raw=$work/raw.3d
+  local written=$ours
+  [ "$1" = --indexed ] && written=$ours.indexed
+  "$generator" "$@" "$ours" > /dev/null
+  local bytes
+  bytes=$(stat -c %s "$written")
+  echo
+  echo "### \`generator $*\` ($bytes bytes)"
+  echo
+  "$tools/in_turn" --rounds "$n" --remove "$written" --remove "$course" --remove "$raw" \
+    "generator=$generator $* $ours" "course=$tools/course_writer $* $course" "raw=$tools/raw_write $bytes $raw"
+}
+
+case_in_turn "$rounds" --indexed sphere 1 1000 1000
+case_in_turn "$rounds" sphere 1 1000 1000
+small=$((rounds > 31 ? rounds : 31))
+case_in_turn "$small" sphere 1 10 10
+case_in_turn "$small" --indexed sphere 1 10 10

@@ -11,7 +11,11 @@ add_library(cg_common STATIC
   src/catmull_rom.cpp
   src/image.cpp
   src/text_buffer.cpp
+  src/bulk_memory.cpp
+  src/chunked_text.cpp
 )
 target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
-target_link_libraries(cg_common PUBLIC cg_glm Threads::Threads PRIVATE stb)
+find_package(fmt REQUIRED)  # Dragonbox: shortest float text (float_text.cpp); header-only: one
+                            # shared library fewer to load in every generator run
+target_link_libraries(cg_common PUBLIC cg_glm Threads::Threads PRIVATE stb fmt::fmt-header-only)

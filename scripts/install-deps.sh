@@ -16,6 +16,7 @@ packages=(
   xvfb xauth xdotool                        # driving the real window in tests
   clang libclang-rt-14-dev                  # libFuzzer targets (scripts/fuzz.sh)
   time                                      # /usr/bin/time -v: peak memory in bench/
+  libfmt-dev                                # Dragonbox: shortest float text in model files
 )
 
 missing=()

@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 
+#include "cg/bulk_memory.hpp"
 #include "cg/model_io.hpp"
 #include "model_text.hpp"
 
@@ -95,6 +96,7 @@ Mesh parse_cg3d(LineReader& r, std::string_view header_line, std::size_t text_si
 
   Mesh mesh;
   mesh.attributes = h.attributes;
+  reserve_bulk(mesh.vertices, h.vertices);
   mesh.vertices.resize(h.vertices);
   const int expected = 3 + ((h.attributes & kNormal) ? 3 : 0) + ((h.attributes & kTexCoord) ? 2 : 0);
   std::string_view line, f[9];
@@ -114,6 +116,7 @@ Mesh parse_cg3d(LineReader& r, std::string_view header_line, std::size_t text_si
     if (h.attributes & kTexCoord) v.uv = {field_float(r, f[k]), field_float(r, f[k + 1])};
   }
   if (h.indexed) {
+    reserve_bulk(mesh.indices, corner_count);
     mesh.indices.resize(corner_count);
     for (std::uint64_t t = 0; t < h.triangles; ++t) {
       if (!r.next(line))

@@ -1,13 +1,14 @@
 // Writing model files: the project's .3d forms and Wavefront OBJ (docs/formats.md).
-#include <algorithm>
+#include <charconv>
+#include <cstddef>
 #include <cstdint>
-#include <future>
-#include <thread>
+#include <cstring>
 
+#include "cg/float_text.hpp"
 #include "cg/model_io.hpp"
 #include "cg/output_file.hpp"
 #include "cg/text.hpp"
-#include "cg/text_buffer.hpp"
+#include "chunked_text.hpp"
 #include "model_text.hpp"
 
 namespace cg {
@@ -28,47 +29,71 @@ std::string attribute_list(unsigned attributes) {
   return out;
 }
 
-template <typename Sink>
-void put_vertex(Sink& out, const Vertex& v, unsigned attributes) {
-  out.put_float(v.position.x), out.put(' '), out.put_float(v.position.y), out.put(' ');
-  out.put_float(v.position.z);
-  if (attributes & kNormal) {
-    out.put(' '), out.put_float(v.normal.x), out.put(' '), out.put_float(v.normal.y);
-    out.put(' '), out.put_float(v.normal.z);
+// Per-item text writers for write_chunked: each writes at `p` and returns the new end.
+char* put_uint(char* p, std::uint64_t value) { return std::to_chars(p, p + 20, value).ptr; }
+
+char* put_floats(char* p, const float* values, int n) {
+  for (int k = 0; k < n; ++k) {
+    if (k) *p++ = ' ';
+    p = format_float(p, values[k]);
   }
-  if (attributes & kTexCoord) {
-    out.put(' '), out.put_float(v.uv.x), out.put(' '), out.put_float(v.uv.y);
-  }
-  out.put('\n');
+  return p;
 }
 
-// Formats items [0, count) with format(sink, begin, end) and writes them in order. Large runs are
-// cut into chunks formatted two at a time, one on another thread, into small buffers: the text
-// is the same as sequential formatting, in about half the time on two cores, and memory stays at
-// two chunks.
-template <typename Format>
-void write_formatted(OutputFile& out, std::size_t count, Format format) {
-  constexpr std::size_t kChunk = 16384;
-  if (count < 2 * kChunk || std::thread::hardware_concurrency() < 2) {
-    format(out, 0, count);
-    return;
-  }
-  TextBuffer mine, theirs;
-  for (std::size_t begin = 0; begin < count; begin += 2 * kChunk) {
-    const std::size_t middle = std::min(begin + kChunk, count), end = std::min(begin + 2 * kChunk, count);
-    theirs.clear();
-    std::future<void> other;
-    if (middle < end)
-      other = std::async(std::launch::async, [&] { format(theirs, middle, end); });
-    mine.clear();
-    format(mine, begin, middle);
-    out.put(mine.view());
-    if (other.valid()) {
-      other.get();
-      out.put(theirs.view());
+constexpr std::size_t kMaxVertexBytes = 8 * (kMaxFloatChars + 1) + 1;
+constexpr std::size_t kMaxIndexBytes = 3 * 21 + 1;
+
+// Writes vertex lines into one chunk of text. A number bit-identical to the one in the same place
+// on the previous line, or (for a normal) to the position's, is not formatted again: its text is
+// copied from where it was written. Grid rows share their y and v, and a unit sphere's normal is
+// its position, so on the primitives this skips a third to a half of the formatting. The text is
+// exactly what formatting every number would write.
+class VertexWriter {
+ public:
+  explicit VertexWriter(unsigned attributes) : attributes_(attributes) {}
+
+  char* put(char* p, const Vertex& v) {
+    p = number(p, v.position.x, 0, nullptr), *p++ = ' ';
+    p = number(p, v.position.y, 1, nullptr), *p++ = ' ';
+    p = number(p, v.position.z, 2, nullptr);
+    if (attributes_ & kNormal) {
+      *p++ = ' ', p = number(p, v.normal.x, 3, &seen_[0]);
+      *p++ = ' ', p = number(p, v.normal.y, 4, &seen_[1]);
+      *p++ = ' ', p = number(p, v.normal.z, 5, &seen_[2]);
     }
+    if (attributes_ & kTexCoord) {
+      *p++ = ' ', p = number(p, v.uv.x, 6, nullptr);
+      *p++ = ' ', p = number(p, v.uv.y, 7, nullptr);
+    }
+    *p++ = '\n';
+    return p;
   }
-}
+
+ private:
+  struct Seen {
+    std::uint32_t bits = 0;
+    const char* text = nullptr;  // earlier in the same chunk; null before the first number
+    std::uint32_t length = 0;
+  };
+
+  char* number(char* p, float x, int place, const Seen* also) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    Seen& seen = seen_[place];
+    const Seen* same = seen.text && seen.bits == bits ? &seen : also && also->text && also->bits == bits ? also : nullptr;
+    if (same) {
+      std::memcpy(p, same->text, 16);  // a float's text is at most 15 characters
+      seen = *same;
+      return p + same->length;
+    }
+    char* end = format_float(p, x);
+    seen = {bits, p, static_cast<std::uint32_t>(end - p)};
+    return end;
+  }
+
+  unsigned attributes_;
+  Seen seen_[8];
+};
 
 // Writes the header and the data. A triangle list is written straight from the mesh's corners
 // (indexed or not), so no expanded copy of the mesh is ever held in memory.
@@ -81,53 +106,63 @@ void write_cg3d(OutputFile& out, const Mesh& mesh, bool indexed) {
   out.put(" triangles="), out.put_uint(mesh.triangle_count());
   out.put(" attributes="), out.put(attribute_list(mesh.attributes));
   out.put('\n');
+  const unsigned attributes = mesh.attributes;
   if (!indexed) {
-    write_formatted(out, corners, [&](auto& sink, std::size_t begin, std::size_t end) {
-      for (std::size_t k = begin; k < end; ++k)
-        put_vertex(sink, mesh.corner(k / 3, static_cast<int>(k % 3)), mesh.attributes);
+    write_chunked(out, corners, kMaxVertexBytes, [&](char* p, std::size_t begin, std::size_t end) {
+      VertexWriter writer(attributes);
+      for (std::size_t k = begin; k < end; ++k) p = writer.put(p, mesh.corner(k / 3, static_cast<int>(k % 3)));
+      return p;
     });
     return;
   }
-  write_formatted(out, mesh.vertices.size(), [&](auto& sink, std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) put_vertex(sink, mesh.vertices[k], mesh.attributes);
+  write_chunked(out, mesh.vertices.size(), kMaxVertexBytes, [&](char* p, std::size_t begin, std::size_t end) {
+    VertexWriter writer(attributes);
+    for (std::size_t k = begin; k < end; ++k) p = writer.put(p, mesh.vertices[k]);
+    return p;
   });
-  write_formatted(out, mesh.triangle_count(), [&](auto& sink, std::size_t begin, std::size_t end) {
+  write_chunked(out, mesh.triangle_count(), kMaxIndexBytes, [&](char* p, std::size_t begin, std::size_t end) {
     for (std::size_t t = begin; t < end; ++t) {
       const std::uint32_t* i = &mesh.indices[3 * t];
-      sink.put_uint(i[0]), sink.put(' '), sink.put_uint(i[1]), sink.put(' '), sink.put_uint(i[2]), sink.put('\n');
+      p = put_uint(p, i[0]), *p++ = ' ', p = put_uint(p, i[1]), *p++ = ' ', p = put_uint(p, i[2]), *p++ = '\n';
     }
+    return p;
   });
 }
 
 void write_obj(OutputFile& out, const Mesh& mesh) {
   out.put("# written by the cg toolchain generator\n");
-  for (const Vertex& v : mesh.vertices) {
-    out.put("v "), out.put_float(v.position.x), out.put(' '), out.put_float(v.position.y);
-    out.put(' '), out.put_float(v.position.z), out.put('\n');
-  }
-  const bool uv = mesh.attributes & kTexCoord, normal = mesh.attributes & kNormal;
-  if (uv)
-    for (const Vertex& v : mesh.vertices) {
-      out.put("vt "), out.put_float(v.uv.x), out.put(' '), out.put_float(v.uv.y), out.put('\n');
-    }
-  if (normal)
-    for (const Vertex& v : mesh.vertices) {
-      out.put("vn "), out.put_float(v.normal.x), out.put(' '), out.put_float(v.normal.y);
-      out.put(' '), out.put_float(v.normal.z), out.put('\n');
-    }
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-    out.put('f');
-    for (int c = 0; c < 3; ++c) {
-      const std::uint64_t i = (mesh.indexed() ? mesh.indices[3 * t + c] : 3 * t + c) + 1;
-      out.put(' '), out.put_uint(i);
-      if (uv || normal) {
-        out.put('/');
-        if (uv) out.put_uint(i);
-        if (normal) out.put('/'), out.put_uint(i);
+  const std::size_t n = mesh.vertices.size();
+  // One line per vertex: `tag`, then `floats` numbers starting at first(vertex).
+  auto lines = [&](const char* tag, int floats, const float* (*first)(const Vertex&)) {
+    write_chunked(out, n, 3 + 3 * (kMaxFloatChars + 1) + 1, [&, tag, floats, first](char* p, std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k) {
+        for (const char* c = tag; *c; ++c) *p++ = *c;
+        p = put_floats(p, first(mesh.vertices[k]), floats);
+        *p++ = '\n';
       }
+      return p;
+    });
+  };
+  lines("v ", 3, [](const Vertex& v) { return &v.position.x; });
+  const bool uv = mesh.attributes & kTexCoord, normal = mesh.attributes & kNormal;
+  if (uv) lines("vt ", 2, [](const Vertex& v) { return &v.uv.x; });
+  if (normal) lines("vn ", 3, [](const Vertex& v) { return &v.normal.x; });
+  write_chunked(out, mesh.triangle_count(), 1 + 3 * (1 + 3 * 21) + 1, [&](char* p, std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t) {
+      *p++ = 'f';
+      for (int c = 0; c < 3; ++c) {
+        const std::uint64_t i = (mesh.indexed() ? mesh.indices[3 * t + c] : 3 * t + c) + 1;
+        *p++ = ' ', p = put_uint(p, i);
+        if (uv || normal) {
+          *p++ = '/';
+          if (uv) p = put_uint(p, i);
+          if (normal) *p++ = '/', p = put_uint(p, i);
+        }
+      }
+      *p++ = '\n';
     }
-    out.put('\n');
-  }
+    return p;
+  });
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cg/bulk_memory.hpp"
 #include "cg/error.hpp"
 #include "cg/text.hpp"
 
@@ -167,8 +168,8 @@ Mesh tessellate(const PatchSet& set, int level) {
   Mesh mesh;
   const int n = level;
   const std::size_t side = static_cast<std::size_t>(n) + 1;
-  mesh.vertices.reserve(set.patches.size() * side * side);
-  mesh.indices.reserve(set.patches.size() * static_cast<std::size_t>(n) * n * 6);
+  reserve_bulk(mesh.vertices, set.patches.size() * side * side);
+  reserve_bulk(mesh.indices, set.patches.size() * static_cast<std::size_t>(n) * n * 6);
   std::vector<Basis> bases(side);
   for (int i = 0; i <= n; ++i) bases[i] = basis(static_cast<float>(i) / static_cast<float>(n));
 

@@ -8,15 +8,16 @@
 // instead of two, so no triangle is degenerate.
 #include <cstdint>
 
+#include "cg/bulk_memory.hpp"
 #include "cg/mesh.hpp"
 
 namespace cg::primitives {
 
 // Reserves room for a whole primitive up front (its counts are known by formula), so building
-// never reallocates: peak memory stays the size of the mesh.
+// never reallocates: peak memory stays the size of the mesh; large meshes get huge pages.
 inline void reserve(Mesh& mesh, std::size_t vertices, std::size_t triangles) {
-  mesh.vertices.reserve(vertices);
-  mesh.indices.reserve(3 * triangles);
+  reserve_bulk(mesh.vertices, vertices);
+  reserve_bulk(mesh.indices, 3 * triangles);
 }
 
 enum class Collapse { kNone, kBottomRow, kTopRow, kBoth };

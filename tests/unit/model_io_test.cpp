@@ -97,6 +97,28 @@ TEST(ModelIo, large_meshes_written_in_parallel_chunks_round_trip_in_order) {
   expect_same_floats(indexed, mesh);
   const cg::Mesh list = round_trip(mesh, cg::ModelFormat::kTriangles, "big.3d");
   expect_same_floats(list, cg::expand(mesh));
+  const cg::Mesh obj = round_trip(mesh, cg::ModelFormat::kObj, "big.obj");
+  ASSERT_EQ(obj.triangle_count(), mesh.triangle_count());
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(obj.corner(t, c), mesh.corner(t, c)) << t << " " << c;
+}
+
+// Vertex lines copy the text of a number equal to the one above it (or, for a normal, to the
+// position's) instead of formatting it again: the file must be what formatting every number
+// writes, on a mesh where many numbers repeat (a unit sphere: normal = position, rows share y).
+TEST(ModelIo, vertex_text_is_the_same_as_formatting_every_number) {
+  const cg::Mesh mesh = cg::primitives::sphere(1, 200, 150);
+  std::string expected;
+  char buf[cg::kMaxFloatChars];
+  for (const cg::Vertex& v : mesh.vertices) {
+    const float numbers[] = {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y};
+    for (int k = 0; k < 8; ++k) expected.append(k ? " " : "").append(buf, cg::format_float(buf, numbers[k]));
+    expected += '\n';
+  }
+  const std::string text = write_and_read_text(mesh, cg::ModelFormat::kIndexed, "same.3d.indexed");
+  const std::size_t first = text.find('\n') + 1;
+  ASSERT_GT(text.size(), first + expected.size());
+  EXPECT_TRUE(text.compare(first, expected.size(), expected) == 0);
 }
 
 TEST(ModelIo, obj_round_trip_is_bit_exact) {
@@ -342,13 +364,31 @@ TEST(FloatText, simple_values_are_written_short) {
   EXPECT_EQ(formatted(0.996f), "0.996");
   EXPECT_EQ(formatted(1234.5f), "1234.5");
   EXPECT_EQ(formatted(16777216.0f), "16777216");
+  EXPECT_EQ(formatted(0.0001f), "0.0001");
+  EXPECT_EQ(formatted(-0.00012345f), "-0.00012345");
+  EXPECT_EQ(formatted(123456790.0f), "123456790");
+  EXPECT_EQ(formatted(1e9f), "1e09");
+  EXPECT_EQ(formatted(-3.5e12f), "-3.5e12");
+  EXPECT_EQ(formatted(1.5e-5f), "1.5e-05");
   EXPECT_EQ(formatted(1e-30f), "1e-30");
+  EXPECT_EQ(formatted(3.4028235e38f), "3.4028235e38");
 }
 
-TEST(FloatText, every_float_of_many_binades_reads_back_exactly) {
-  // All floats with |x| in [0.5, 2) and in [2^23, 2^24) (both fixed-notation paths' edges), and
-  // a pseudo-random sample of every other bit pattern.
-  std::size_t longer = 0, checked = 0;
+// The significant digits of a decimal's text ("-0.00120" -> "12", "1.5e-05" -> "15").
+std::string significant_digits(std::string_view s) {
+  std::string d;
+  for (char c : s.substr(0, s.find('e')))
+    if (c >= '0' && c <= '9' && !(d.empty() && c == '0')) d += c;
+  while (!d.empty() && d.back() == '0') d.pop_back();
+  return d;
+}
+
+TEST(FloatText, every_float_of_many_binades_reads_back_exactly_and_shortest) {
+  // All floats with |x| in [0.5, 2), [2^23, 2^24) and around 10^-4 (the fixed-notation edge),
+  // and a pseudo-random sample of every other bit pattern. Each must read back to the same bits
+  // and have the same significant digits as std::to_chars's shortest form (both the nearest of
+  // the shortest).
+  std::size_t checked = 0;
   auto check = [&](std::uint32_t bits) {
     float x;
     std::memcpy(&x, &bits, sizeof x);
@@ -357,19 +397,20 @@ TEST(FloatText, every_float_of_many_binades_reads_back_exactly) {
     const float back = read_back(s);
     ASSERT_EQ(std::memcmp(&back, &x, sizeof x) == 0 || (x == 0 && back == 0), true) << s << " for " << bits;
     char ref[64];
-    const auto shortest = std::to_chars(ref, ref + sizeof ref, x, std::chars_format::fixed);
-    longer += s.size() > static_cast<std::size_t>(shortest.ptr - ref) + (x == 0 && std::signbit(x));
+    const auto shortest = std::to_chars(ref, ref + sizeof ref, x, std::chars_format::scientific);
+    ASSERT_EQ(significant_digits(s), significant_digits(std::string_view(ref, static_cast<std::size_t>(shortest.ptr - ref))))
+        << s << " for " << bits;
     ++checked;
   };
   for (std::uint32_t b = 0x3f000000u; b < 0x40000000u; b += 7) check(b);  // [0.5, 2)
   for (std::uint32_t b = 0x4b000000u; b < 0x4b800000u; b += 13) check(b | 0x80000000u);
+  for (std::uint32_t b = 0x38d00000u; b < 0x38e00000u; b += 3) check(b);  // about 10^-4
   std::uint32_t state = 2463534242u;
   for (int k = 0; k < 2'000'000; ++k) {
     state ^= state << 13, state ^= state >> 17, state ^= state << 5;
     check(state);
   }
-  // Ties may cost a digit over the true shortest form, rarely.
-  EXPECT_LT(static_cast<double>(longer), 1e-3 * static_cast<double>(checked));
+  EXPECT_GT(checked, 3'000'000u);
 }
 
 }  // namespace

@@ -1,12 +1,13 @@
 #pragma once
 // Fast float -> decimal text for the model writers.
 //
-// Contract: the text reads back (with any correctly rounding reader: std::from_chars, strtof) to
-// exactly the same float. It is the shortest such decimal in all but rare tie cases, where it may
-// be one digit longer; never more than 9 significant digits. Values with |x| in about [10^-3, 2^24)
-// are written in fixed notation ("-0.25", "1234.5"); others (tiny, huge, subnormal) in whatever
-// form std::to_chars picks ("1e-30"). Both zeros are written "0". `out` needs room for
-// kMaxFloatChars characters; returns the end of what was written. x must be finite.
+// Contract: the text reads back (with any correctly rounding reader: std::from_chars, strtof,
+// iostream >>) to exactly the same float, and has the fewest significant digits that do (at most
+// 9), the nearest such decimal when several tie in length. Values with |x| in [10^-4, 10^9) are
+// written in fixed notation ("-0.25", "1234.5", "0.0001"); others in scientific with at least
+// two exponent digits ("1e-30", "1.5e-05", "-3.5e12"). Both zeros are written "0". `out` needs
+// room for kMaxFloatChars characters (the writer may scribble past the end it returns, within
+// that room); returns the end of what was written. x must be finite.
 namespace cg {
 
 inline constexpr int kMaxFloatChars = 32;

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "cg/uninitialised_allocator.hpp"
+
 namespace cg {
 
 class OutputFile {
@@ -41,7 +43,7 @@ class OutputFile {
   std::string path_;
   std::string temp_path_;
   std::FILE* file_ = nullptr;
-  std::vector<char> buffer_;
+  std::vector<char, UninitialisedAllocator<char>> buffer_;  // not zeroed: pages fault as used
   std::size_t used_ = 0;
   std::uint64_t written_ = 0;
   bool failed_ = false;
