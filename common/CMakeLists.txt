@@ -13,9 +13,12 @@ add_library(cg_common STATIC
   src/text_buffer.cpp
   src/bulk_memory.cpp
   src/chunked_text.cpp
+  src/png_write.cpp
 )
 target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
 find_package(fmt REQUIRED)  # Dragonbox: shortest float text (float_text.cpp); header-only: one
                             # shared library fewer to load in every generator run
-target_link_libraries(cg_common PUBLIC cg_glm Threads::Threads PRIVATE stb fmt::fmt-header-only)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET GLOBAL spng)  # PNG writing (png_write.cpp)
+target_link_libraries(cg_common PUBLIC cg_glm Threads::Threads PRIVATE stb fmt::fmt-header-only PkgConfig::SPNG)

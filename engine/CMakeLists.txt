@@ -17,6 +17,8 @@ add_library(cg_engine_core STATIC
   view/fly_camera.cpp
   view/viewer.cpp
   view/input_script.cpp
+  output/png_sequence.cpp
+  output/background_sink.cpp
 )
 target_include_directories(cg_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2)

@@ -1,8 +1,11 @@
 #include "headless_main.hpp"
 
 #include <cstdio>
+#include <memory>
 
 #include "cg/error.hpp"
+#include "output/background_sink.hpp"
+#include "output/png_sequence.hpp"
 #include "platform/headless_renderer.hpp"
 
 namespace cg::engine {
@@ -17,13 +20,19 @@ int run_headless(const scene::Scene& scene, const EngineOptions& options) {
                         std::to_string(platform::kMaxHeadlessSide) + " a side); pass --size WxH");
   platform::HeadlessRenderer renderer(scene, width, height);
   for (const std::string& w : renderer.renderer().warnings()) std::fprintf(stderr, "%s\n", w.c_str());
+  // Frames are encoded and written on another thread while the next one is drawn.
+  output::BackgroundSink sink(std::make_unique<output::PngSequence>(
+      [&](int k) { return frame_path(options.output, k, options.frames); }));
   for (int k = 0; k < options.frames; ++k) {
-    const double t = options.time + k / options.fps;
-    const std::string path = frame_path(options.output, k, options.frames);
-    write_png(path, renderer.render(t, options.render));
-    if (options.frames <= 3 || k == 0 || k == options.frames - 1)
-      std::printf("wrote %s (%dx%d, t=%g s)\n", path.c_str(), width, height, t);
+    Image frame = sink.spare();
+    renderer.render_into(options.time + k / options.fps, options.render, frame);
+    sink.write(k, std::move(frame));
   }
+  sink.finish();
+  for (int k = 0; k < options.frames; ++k)
+    if (options.frames <= 3 || k == 0 || k == options.frames - 1)
+      std::printf("wrote %s (%dx%d, t=%g s)\n", frame_path(options.output, k, options.frames).c_str(), width,
+                  height, options.time + k / options.fps);
   if (options.frames > 3) std::printf("wrote %d frames\n", options.frames);
   return 0;
 }

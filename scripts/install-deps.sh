@@ -11,12 +11,13 @@ packages=(
   libosmesa6-dev                            # headless rendering with OSMesa (the test suite)
   libtinyxml2-dev                           # scene files
   libglm-dev                                # vector and matrix maths
-  libstb-dev                                # PNG/JPEG reading and PNG writing
+  libstb-dev                                # PNG/JPEG reading
   libgtest-dev                              # tests
   xvfb xauth xdotool                        # driving the real window in tests
   clang libclang-rt-14-dev                  # libFuzzer targets (scripts/fuzz.sh)
   time                                      # /usr/bin/time -v: peak memory in bench/
   libfmt-dev                                # Dragonbox: shortest float text in model files
+  libspng-dev                               # fast PNG writing (headless frames, screenshots)
 )
 
 missing=()

@@ -19,6 +19,7 @@ file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test
 add_executable(unit_tests ${unit_sources})
 target_link_libraries(unit_tests PRIVATE cg_primitives cg_engine_core cg_test_support GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+target_link_libraries(unit_tests PRIVATE PkgConfig::SPNG)  # png_write_test decodes strictly
 
 # Command-line tests run the real executables: every tests/cli/*_test.cpp.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)

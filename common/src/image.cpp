@@ -4,10 +4,8 @@
 #include <cstring>
 
 #include <stb/stb_image.h>
-#include <stb/stb_image_write.h>
 
 #include "cg/error.hpp"
-#include "cg/output_file.hpp"
 
 namespace cg {
 
@@ -59,20 +57,6 @@ Image read_image(const std::string& path) {
   image.pixels.assign(data, data + static_cast<std::size_t>(w) * h * 4);
   stbi_image_free(data);
   return image;
-}
-
-namespace {
-void write_to_output(void* context, void* data, int size) {
-  static_cast<OutputFile*>(context)->put(std::string_view(static_cast<const char*>(data), size));
-}
-}  // namespace
-
-void write_png(const std::string& path, const Image& image) {
-  OutputFile out(path);
-  if (!stbi_write_png_to_func(write_to_output, &out, image.width, image.height, 4, image.pixels.data(),
-                              image.width * 4))
-    throw UserError(SourcePos{path, 0}, "PNG encoding failed");
-  out.commit();
 }
 
 }  // namespace cg

@@ -27,6 +27,14 @@ Image HeadlessRenderer::render(double t, const render::RenderOptions& options,
   return render::read_framebuffer(context_->width(), context_->height());
 }
 
+void HeadlessRenderer::render_into(double t, const render::RenderOptions& options, Image& image) {
+  animator_.evaluate(t, frame_);
+  stats_ = renderer_->draw(frame_,
+                           render::view_from_camera(scene_.camera, context_->width(), context_->height()),
+                           options);
+  render::read_framebuffer(context_->width(), context_->height(), image);
+}
+
 void HeadlessRenderer::draw_only(double t, const render::RenderOptions& options) {
   animator_.evaluate(t, frame_);
   stats_ = renderer_->draw(frame_,

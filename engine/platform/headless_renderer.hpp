@@ -22,6 +22,8 @@ class HeadlessRenderer {
   // The frame at time t seen from `camera` (the scene's camera unless given).
   Image render(double t, const render::RenderOptions& options);
   Image render(double t, const render::RenderOptions& options, const scene::Camera& camera);
+  // The same into `image`, reusing its storage (see render::read_framebuffer).
+  void render_into(double t, const render::RenderOptions& options, Image& image);
   // Draws without reading back (for timing the drawing alone); glFinish()es.
   void draw_only(double t, const render::RenderOptions& options);
 

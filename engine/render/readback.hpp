@@ -2,6 +2,9 @@
 #include "cg/image.hpp"
 
 namespace cg::render {
-// The current framebuffer's colour as an image, top row first. Needs a current GL context.
+// The current framebuffer's colour as an image, top row first, alpha 255. Needs a current GL
+// context.
 Image read_framebuffer(int width, int height);
+// The same into `image`, reusing its storage when it already has the room (no new pages).
+void read_framebuffer(int width, int height, Image& image);
 }  // namespace cg::render
