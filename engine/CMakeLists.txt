@@ -17,6 +17,7 @@ add_library(cg_engine_core STATIC
   view/fly_camera.cpp
   view/viewer.cpp
   view/input_script.cpp
+  cull/frustum.cpp
   output/png_sequence.cpp
   output/background_sink.cpp
 )

@@ -57,6 +57,7 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
     else if (a == "--no-lighting") o.render.lighting = false;
     else if (a == "--no-textures") o.render.textures = false;
     else if (a == "--no-cull") o.render.cull_back_faces = false;
+    else if (a == "--no-frustum-culling") o.render.frustum_culling = false;
     else if (a == "--script") o.script = value();
     else if (a.size() > 1 && a[0] == '-') throw ArgumentError("unknown option " + a);
     else if (o.scene_file.empty()) o.scene_file = a;
@@ -95,6 +96,7 @@ std::string engine_usage() {
          "  --no-lighting     ignore the scene's lights\n"
          "  --no-textures     ignore the scene's textures\n"
          "  --no-cull         draw back faces too\n"
+         "  --no-frustum-culling  submit every model, even those wholly out of view (same picture)\n"
          "  --script FILE     window: replay the input script FILE (see docs/engine.md)\n"
          "  --help, --version\n";
 }

@@ -3,7 +3,7 @@
 //   engine SCENE.xml                                  the interactive window
 //   engine SCENE.xml --headless --output out.png      one frame offscreen
 //     [--time T] [--size WxH] [--frames N --fps F] [--wireframe] [--axes] [--curves]
-//     [--no-lighting] [--no-textures] [--no-cull]
+//     [--no-lighting] [--no-textures] [--no-cull] [--no-frustum-culling]
 #include <stdexcept>
 #include <string>
 #include <vector>

@@ -44,6 +44,7 @@ struct WindowState {
   int screenshot_count = 0;
   int exit_status = 0;
   bool closing = false;
+  render::FrameStats stats;  // the last frame's, for the title
 };
 
 WindowState* g = nullptr;
@@ -88,8 +89,9 @@ void update_title(int now_ms) {
   g->fps_since_ms = now_ms;
   char text[256];
   const view::SceneClock& c = g->viewer->clock();
-  std::snprintf(text, sizeof text, "%s - %.0f fps - t=%.1f s%s - %s camera", g->title.c_str(), g->fps,
-                c.time(), c.paused() ? " (paused)" : "", view::camera_mode_name(g->viewer->mode()));
+  std::snprintf(text, sizeof text, "%s - %.0f fps - t=%.1f s%s - %s camera - %zu models drawn, %zu culled",
+                g->title.c_str(), g->fps, c.time(), c.paused() ? " (paused)" : "",
+                view::camera_mode_name(g->viewer->mode()), g->stats.models_drawn, g->stats.models_culled);
   glutSetWindowTitle(text);
 }
 
@@ -104,7 +106,7 @@ void display() {
 
   view::Viewer& v = *g->viewer;
   g->animator->evaluate(v.clock().time(), g->frame);
-  g->renderer->draw(g->frame, render::view_from_camera(v.camera(), v.width(), v.height()), v.options());
+  g->stats = g->renderer->draw(g->frame, render::view_from_camera(v.camera(), v.width(), v.height()), v.options());
   if (screenshot) save_screenshot(*screenshot);
   if (v.take_screenshot_request()) {
     char name[64];

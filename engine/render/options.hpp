@@ -11,6 +11,7 @@ struct RenderOptions {
   bool cull_back_faces = true;
   bool lighting = true;  // only takes effect when the scene has lights
   bool textures = true;
+  bool frustum_culling = true;  // skip models whose bounding sphere is outside the view frustum
   glm::vec3 background{0.0f};
 
   bool operator==(const RenderOptions&) const = default;

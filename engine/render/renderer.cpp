@@ -19,6 +19,8 @@ void set_material(GLenum what, const glm::vec3& colour) {
 Renderer::Renderer(const scene::Scene& scene) : scene_(scene) {
   meshes_.reserve(scene.meshes.size());
   for (const scene::MeshAsset& m : scene.meshes) meshes_.emplace_back(m.mesh);
+  mesh_spheres_.reserve(scene.meshes.size());
+  for (const scene::MeshAsset& m : scene.meshes) mesh_spheres_.push_back(cull::bounding_sphere(m.mesh));
   textures_.reserve(scene.textures.size());
   for (const scene::TextureAsset& t : scene.textures) textures_.emplace_back(t.image);
   GLint max_lights = 8;
@@ -54,7 +56,7 @@ FrameStats Renderer::draw(const anim::Frame& frame, const ViewSetup& view,
   glDisable(GL_TEXTURE_2D);
   if (options.axes) draw_axes();
   if (options.curves) draw_paths(frame, view.view);
-  return draw_models(frame, view.view, options, lit);
+  return draw_models(frame, view, options, lit);
 }
 
 void Renderer::set_up_lights(bool lit) {
@@ -117,9 +119,11 @@ void Renderer::draw_paths(const anim::Frame& frame, const glm::mat4& view) {
   glLoadMatrixf(glm::value_ptr(view));
 }
 
-FrameStats Renderer::draw_models(const anim::Frame& frame, const glm::mat4& view,
+FrameStats Renderer::draw_models(const anim::Frame& frame, const ViewSetup& view_setup,
                                  const RenderOptions& options, bool lit) {
   FrameStats stats;
+  const glm::mat4& view = view_setup.view;
+  const cull::Frustum frustum(view_setup.projection * view);
   if (lit) glEnable(GL_LIGHTING);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   // State changes are the per-model cost: set material, colour and texture only when they differ
@@ -129,6 +133,12 @@ FrameStats Renderer::draw_models(const anim::Frame& frame, const glm::mat4& view
   glm::vec3 last_colour(-1.0f);
   int last_texture = -2;
   for (const anim::DrawItem& item : frame.items) {
+    // Before any state is set, so the next drawn model still sets what it needs.
+    if (options.frustum_culling &&
+        frustum.outside(cull::transformed(mesh_spheres_[item.mesh], item.world))) {
+      ++stats.models_culled;
+      continue;
+    }
     const scene::Material& m = *item.material;
     const bool textured = options.textures && item.texture >= 0;
     if (lit) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "anim/evaluate.hpp"
+#include "cull/frustum.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/frame_stats.hpp"
 #include "render/gpu_texture.hpp"
@@ -36,11 +37,12 @@ class Renderer {
   void set_up_lights(bool lit);
   void draw_axes() const;
   void draw_paths(const anim::Frame& frame, const glm::mat4& view);
-  FrameStats draw_models(const anim::Frame& frame, const glm::mat4& view,
+  FrameStats draw_models(const anim::Frame& frame, const ViewSetup& view,
                          const RenderOptions& options, bool lit);
 
   const scene::Scene& scene_;
   std::vector<GpuMesh> meshes_;
+  std::vector<cull::Sphere> mesh_spheres_;  // per mesh, in the mesh's own space
   std::vector<GpuTexture> textures_;
   std::unordered_map<const scene::TimedTranslate*, std::vector<glm::vec3>> path_lines_;
   std::vector<std::string> warnings_;

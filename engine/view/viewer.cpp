@@ -38,6 +38,7 @@ const std::vector<KeyBinding>& key_bindings() {
       {"b", "back-face culling on / off"},
       {"l", "lighting on / off"},
       {"t", "textures on / off"},
+      {"u", "view-frustum culling on / off (the picture is the same; the title counts culled models)"},
       {"space", "pause / resume time"},
       {". / ,", "time twice as fast / half as fast"},
       {"v", "time forwards / backwards"},
@@ -163,6 +164,7 @@ void Viewer::on_key(char key, bool down) {
     case 'b': toggle(options_.cull_back_faces, "back-face culling"); break;
     case 'l': toggle(options_.lighting, "lighting"); break;
     case 't': toggle(options_.textures, "textures"); break;
+    case 'u': toggle(options_.frustum_culling, "frustum culling"); break;
     case ' ':
       clock_.toggle_pause();
       message_ = clock_.paused() ? "paused" : "running";

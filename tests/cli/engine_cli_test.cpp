@@ -47,7 +47,8 @@ TEST_F(EngineCli, headless_writes_a_png_of_the_window_size_without_a_display) {
 
 TEST_F(EngineCli, size_time_and_drawing_flags_are_accepted) {
   const auto r = engine({"scene.xml", "--headless", "--output", "o.png", "--time", "1.5", "--size", "64x48",
-                         "--wireframe", "--axes", "--curves", "--no-lighting", "--no-textures", "--no-cull"});
+                         "--wireframe", "--axes", "--curves", "--no-lighting", "--no-textures", "--no-cull",
+                         "--no-frustum-culling"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(cg::read_image(dir_ + "/o.png").width, 64);
 }

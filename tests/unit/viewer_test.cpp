@@ -51,7 +51,9 @@ TEST(Viewer, toggle_keys_flip_each_drawing_option) {
   EXPECT_NE(v.options().lighting, before.lighting);
   press(v, 't');
   EXPECT_NE(v.options().textures, before.textures);
-  for (char k : {'m', 'x', 'k', 'b', 'l', 't'}) press(v, k);
+  press(v, 'u');
+  EXPECT_NE(v.options().frustum_culling, before.frustum_culling);
+  for (char k : {'m', 'x', 'k', 'b', 'l', 't', 'u'}) press(v, k);
   EXPECT_EQ(v.options(), before);
 }
 
