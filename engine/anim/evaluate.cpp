@@ -89,6 +89,11 @@ Animator::Animator(const scene::Scene& scene) : scene_(scene), steps_(scene.grou
     }
   }
   group_world_.resize(scene.groups.size());
+  for (const scene::Group& group : scene.groups) {
+    model_count_ += group.models.size();
+    for (const scene::Transform& tr : group.transforms)
+      path_count_ += std::holds_alternative<scene::TimedTranslate>(tr.op) ? 1 : 0;
+  }
 }
 
 namespace {
@@ -155,6 +160,11 @@ glm::mat3 axis_rotation(float radians, const glm::vec3& a) {
 void Animator::evaluate(double t, Frame& out) {
   out.items.clear();
   out.paths.clear();
+  // The exact sizes at once: grown by doubling instead, the first frame leaves a trail of freed
+  // blocks at the top of the heap that glibc then trims and the GL driver re-faults in every
+  // draw loop (bench/results/render.md: 1 574 brk calls a run against 309).
+  out.items.reserve(model_count_);
+  out.paths.reserve(path_count_);
   // Pre-order storage means every parent's matrix is ready before its children need it.
   for (std::size_t g = 0; g < scene_.groups.size(); ++g) {
     const scene::Group& group = scene_.groups[g];

@@ -56,6 +56,8 @@ class Animator {
   const scene::Scene& scene_;
   std::vector<std::vector<Step>> steps_;  // per group
   std::vector<glm::mat4> group_world_;
+  std::size_t model_count_ = 0;  // what one frame holds: evaluate() reserves it
+  std::size_t path_count_ = 0;
 };
 
 // The same as Animator(scene).evaluate(t, out), for one-off evaluations.

@@ -50,4 +50,25 @@ TEST(Animator, equals_composing_every_transform_in_document_order) {
   }
 }
 
+// A frame's lists are sized once, exactly: grown by doubling they left freed blocks at the top
+// of the heap that glibc trimmed and the GL driver re-faulted in every draw loop.
+TEST(Animator, fills_a_frame_in_one_allocation_of_the_exact_size) {
+  Scene s;
+  s.meshes.resize(1);
+  s.groups.resize(1);
+  for (int k = 0; k < 3000; ++k) {
+    Group g;
+    g.parent = 0;
+    g.transforms = {{Translate{{1, 0, 0}}, {}}, {TimedTranslate{5, false, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}}, {}}};
+    g.models.push_back({});
+    s.groups.push_back(g);
+  }
+  cg::anim::Animator animator(s);
+  cg::anim::Frame frame;
+  animator.evaluate(0.5, frame);
+  EXPECT_EQ(frame.items.size(), 3000u);
+  EXPECT_EQ(frame.items.capacity(), 3000u);
+  EXPECT_EQ(frame.paths.capacity(), 3000u);
+}
+
 }  // namespace
