@@ -1,12 +1,19 @@
-// Headless rendering benchmark: load time, frame time and peak memory for
-//   teapot100  - the teapot at tessellation 100 (indexed),
-//   tri4m      - a scene of 4 million triangles (two indexed spheres of 2 M),
-//   models5000 - 5 000 models sharing one mesh,
-//   demo       - the solar-system demo (examples/solar.xml; needs the built example models),
-// each through the engine (load_scene + HeadlessRenderer) and, but for the demo, through a bare
-// program that draws the same buffers with raw GL and no engine in between (the floor here).
-// Frames are 800x800 through OSMesa (llvmpipe). Each case runs in its own process so that its
-// peak memory is its own. Usage: bench_render_bench [case [engine|bare]]
+// Headless rendering benchmark, every figure from runs in turn. Cases:
+//   teapot100  - the teapot at tessellation 100 (indexed), one model,
+//   tri4m      - 4 million triangles (two indexed spheres of 2 M),
+//   models5000 - 5 000 models sharing one small mesh,
+//   belt100k   - an asteroid belt of 100 000 bodies, the camera looking at about a tenth of it,
+//   demo       - the solar-system demo (examples/solar.xml; needs the built example models).
+// Part 1, engine against bare: each case but the demo runs in a child process through the engine
+// (load_scene + HeadlessRenderer, frustum culling off so both draw the same models) and through
+// a bare program that draws the same buffers with raw GL calls and no engine in between (the
+// floor), alternately, `rounds` pairs; each process takes the median of its frames. Printed:
+// the median of the pairs' engine/bare ratios with their spread, and each side's medians.
+// Part 2, frustum culling: the belt and the demo in one engine process each, frames drawn
+// alternately with culling on and off (same camera, same t); the median of the pairs' ratios.
+// Frames are 800x800 through OSMesa (llvmpipe).
+// Usage: bench_render_bench [rounds]            (default 5)
+//        bench_render_bench CASE engine|bare|culling   (one child run; prints one RESULT line)
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,8 +22,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -38,7 +49,12 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 constexpr int kSize = 800;
-constexpr int kFrames = 30;
+
+int frames_for(const std::string& name) {
+  if (name == "belt100k") return 7;
+  if (name == "tri4m") return 15;
+  return 30;
+}
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -47,12 +63,13 @@ double seconds_since(Clock::time_point t0) {
 double peak_rss_mib() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
 std::string scratch() {
@@ -61,9 +78,36 @@ std::string scratch() {
   return dir.string();
 }
 
+std::string load_average() {
+  std::ifstream f("/proc/loadavg");
+  std::string a, b, c;
+  f >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+std::string machine() {
+  std::ifstream f("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  while (std::getline(f, line))
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  return model + ", " + std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " CPUs online";
+}
+
+std::string translate_scale(float x, float y, float z, float s) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "<translate x=\"%g\" y=\"%g\" z=\"%g\"/><scale x=\"%g\" y=\"%g\" z=\"%g\"/>", x, y,
+                z, s, s, s);
+  return buf;
+}
+
 // Writes the case's models and scene into `dir`; returns the scene path.
 std::string prepare(const std::string& name, const std::string& dir, const std::string& source_dir) {
   const char* light = "<lights><light type=\"directional\" dirx=\"0.4\" diry=\"1\" dirz=\"0.6\"/></lights>";
+  std::string camera = "<position x=\"3\" y=\"4\" z=\"6\"/><lookAt x=\"0\" y=\"0\" z=\"0\"/>"
+                       "<projection fov=\"60\" near=\"0.1\" far=\"100\"/>";
   std::string groups;
   if (name == "teapot100") {
     cg::write_model_file(dir + "/teapot.3d.indexed",
@@ -81,52 +125,99 @@ std::string prepare(const std::string& name, const std::string& dir, const std::
     cg::write_model_file(dir + "/small.3d.indexed", cg::primitives::sphere(1, 8, 8), cg::ModelFormat::kIndexed);
     for (int k = 0; k < 5000; ++k) {
       const int x = k % 100, z = k / 100;
-      groups += "<group><transform><translate x=\"" + std::to_string(x * 0.1 - 5) + "\" y=\"0\" z=\"" +
-                std::to_string(z * 0.2 - 5) +
-                "\"/><scale x=\"0.04\" y=\"0.04\" z=\"0.04\"/></transform><models><model "
-                "file=\"small.3d\"/></models></group>";
+      groups += "<group><transform>" + translate_scale(x * 0.1f - 5, 0, z * 0.2f - 5, 0.04f) +
+                "</transform><models><model file=\"small.3d\"/></models></group>";
     }
+  } else if (name == "belt100k") {
+    // A ring of radius 40 to 60 around the origin, seen from near its centre looking out along
+    // +x with a 36-degree view: about a tenth of the ring's angle is in view.
+    cg::write_model_file(dir + "/rock.3d.indexed", cg::primitives::sphere(1, 6, 4), cg::ModelFormat::kIndexed);
+    std::uint32_t state = 20240601u;
+    auto random01 = [&] {
+      state = state * 1664525u + 1013904223u;
+      return static_cast<float>(state >> 8) / 16777216.0f;
+    };
+    groups.reserve(100000 * 200);
+    for (int k = 0; k < 100000; ++k) {
+      const float angle = random01() * 6.2831853f, radius = 40 + 20 * random01();
+      groups += "<group><transform>" +
+                translate_scale(radius * std::cos(angle), 3 * random01() - 1.5f, radius * std::sin(angle),
+                                0.08f + 0.2f * random01()) +
+                "</transform><models><model file=\"rock.3d\"/></models></group>";
+    }
+    camera = "<position x=\"0\" y=\"6\" z=\"0\"/><lookAt x=\"50\" y=\"0\" z=\"0\"/>"
+             "<projection fov=\"36\" near=\"0.1\" far=\"200\"/>";
   }
   const std::string scene = dir + "/" + name + ".xml";
   std::FILE* f = std::fopen(scene.c_str(), "w");
-  std::fprintf(f,
-               "<world><window width=\"%d\" height=\"%d\"/><camera><position x=\"3\" y=\"4\" z=\"6\"/>"
-               "<lookAt x=\"0\" y=\"0\" z=\"0\"/><projection fov=\"60\" near=\"0.1\" far=\"100\"/></camera>%s"
-               "<group>%s</group></world>\n",
-               kSize, kSize, light, groups.c_str());
+  std::fprintf(f, "<world><window width=\"%d\" height=\"%d\"/><camera>%s</camera>%s<group>%s</group></world>\n",
+               kSize, kSize, camera.c_str(), light, groups.c_str());
   std::fclose(f);
   return scene;
 }
 
 struct Result {
-  double load_s = 0, frame_ms = 0;
-  std::size_t triangles = 0, vertex_bytes = 0;
+  double load_s = 0, frame_ms = 0, peak_mib = 0;
+  double culled_ms = 0, ratio = 0, ratio_lo = 0, ratio_hi = 0;  // culling runs only
+  std::size_t triangles = 0, drawn = 0, culled = 0;
 };
 
-Result run_engine(const std::string& scene_path) {
+// Through the engine: load_scene + HeadlessRenderer, culling off (the bare program culls nothing).
+Result run_engine(const std::string& scene_path, int frames) {
   Result r;
   const auto t0 = Clock::now();
   const cg::scene::Scene scene = cg::scene::load_scene(scene_path);
   cg::platform::HeadlessRenderer renderer(scene, kSize, kSize);
   cg::render::RenderOptions options;
+  options.frustum_culling = false;
   renderer.draw_only(0.0, options);  // uploads happen in the constructor; this warms the driver
   r.load_s = seconds_since(t0);
-  for (const auto& g : scene.groups)
-    for (const auto& m : g.models) r.triangles += scene.meshes[m.mesh].mesh.triangle_count();
-  for (const auto& m : scene.meshes)
-    r.vertex_bytes += m.mesh.vertices.size() * sizeof(cg::Vertex) + m.mesh.indices.size() * 4;
   std::vector<double> times;
-  for (int i = 0; i < kFrames; ++i) {
+  for (int i = 0; i < frames; ++i) {
     const auto t = Clock::now();
     renderer.draw_only(0.04 * i, options);
     times.push_back(seconds_since(t) * 1000);
   }
   r.frame_ms = median(times);
+  r.triangles = renderer.last_stats().triangles;
+  r.drawn = renderer.last_stats().models_drawn;
+  return r;
+}
+
+// Through the engine, frames alternately with frustum culling on and off.
+Result run_culling(const std::string& scene_path, int frames) {
+  Result r;
+  const auto t0 = Clock::now();
+  const cg::scene::Scene scene = cg::scene::load_scene(scene_path);
+  cg::platform::HeadlessRenderer renderer(scene, kSize, kSize);
+  cg::render::RenderOptions on, off;
+  off.frustum_culling = false;
+  renderer.draw_only(0.0, on);
+  renderer.draw_only(0.0, off);
+  r.load_s = seconds_since(t0);
+  std::vector<double> with, without, ratio;
+  for (int i = 0; i < frames; ++i) {
+    const double t = 0.04 * i;
+    auto t1 = Clock::now();
+    renderer.draw_only(t, on);
+    with.push_back(seconds_since(t1) * 1000);
+    r.drawn = renderer.last_stats().models_drawn, r.culled = renderer.last_stats().models_culled;
+    r.triangles = renderer.last_stats().triangles;
+    t1 = Clock::now();
+    renderer.draw_only(t, off);
+    without.push_back(seconds_since(t1) * 1000);
+    ratio.push_back(with.back() / without.back());
+  }
+  r.culled_ms = median(with);
+  r.frame_ms = median(without);
+  r.ratio = median(ratio);
+  r.ratio_lo = *std::min_element(ratio.begin(), ratio.end());
+  r.ratio_hi = *std::max_element(ratio.begin(), ratio.end());
   return r;
 }
 
 // The floor: the same meshes and matrices, drawn with raw GL calls in one loop.
-Result run_bare(const std::string& scene_path) {
+Result run_bare(const std::string& scene_path, int frames) {
   Result r;
   const auto t0 = Clock::now();
   const cg::scene::Scene scene = cg::scene::load_scene(scene_path);
@@ -148,15 +239,11 @@ Result run_bare(const std::string& scene_path) {
                  m.mesh.indices.data(), GL_STATIC_DRAW);
     b.count = static_cast<GLsizei>(m.mesh.indices.size());
     buffers.push_back(b);
-    r.vertex_bytes += m.mesh.vertices.size() * sizeof(cg::Vertex) + m.mesh.indices.size() * 4;
   }
+  // Every case's groups hang flat under the root: a group's own transforms are its world matrix.
   std::vector<std::pair<glm::mat4, std::size_t>> items;
   for (const auto& g : scene.groups) {
     glm::mat4 m(1.0f);
-    for (int p = static_cast<int>(&g - scene.groups.data()); p >= 0; p = scene.groups[static_cast<std::size_t>(p)].parent) {
-      (void)p;
-      break;
-    }
     for (const auto& t : g.transforms)
       if (const auto* tr = std::get_if<cg::scene::Translate>(&t.op)) m = glm::translate(m, tr->offset);
       else if (const auto* sc = std::get_if<cg::scene::Scale>(&t.op)) m = glm::scale(m, sc->factors);
@@ -167,6 +254,7 @@ Result run_bare(const std::string& scene_path) {
       r.triangles += scene.meshes[model.mesh].mesh.triangle_count();
     }
   }
+  r.drawn = items.size();
   const auto view = cg::render::view_from_camera(scene.camera, kSize, kSize);
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_CULL_FACE);
@@ -203,7 +291,7 @@ Result run_bare(const std::string& scene_path) {
   frame();
   r.load_s = seconds_since(t0);
   std::vector<double> times;
-  for (int i = 0; i < kFrames; ++i) {
+  for (int i = 0; i < frames; ++i) {
     const auto t = Clock::now();
     frame();
     times.push_back(seconds_since(t) * 1000);
@@ -212,6 +300,7 @@ Result run_bare(const std::string& scene_path) {
   return r;
 }
 
+// A child's run: one RESULT line on stdout.
 int run_case(const std::string& name, const std::string& mode, const std::string& source_dir,
              const std::string& build_dir) {
   std::string dir, scene;
@@ -219,7 +308,7 @@ int run_case(const std::string& name, const std::string& mode, const std::string
     dir = build_dir + "/examples";
     scene = source_dir + "/examples/solar.xml";
     if (!fs::exists(dir + "/planet.3d")) {
-      std::printf("%-11s %-6s skipped: build the example models first\n", name.c_str(), mode.c_str());
+      std::printf("SKIP build the example models first\n");
       return 0;
     }
     fs::current_path(dir);  // the demo's models resolve through the working directory
@@ -227,11 +316,36 @@ int run_case(const std::string& name, const std::string& mode, const std::string
     dir = scratch();
     scene = prepare(name, dir, source_dir);
   }
-  const Result r = mode == "bare" ? run_bare(scene) : run_engine(scene);
-  std::printf("%-11s %-6s %10zu %10.3f %10.2f %10.1f %10.1f\n", name.c_str(), mode.c_str(), r.triangles,
-              r.load_s, r.frame_ms, r.vertex_bytes / 1048576.0, peak_rss_mib());
-  if (name != "demo" && !std::getenv("CG_BENCH_KEEP")) fs::remove_all(dir);
+  const int frames = frames_for(name);
+  const Result r = mode == "bare"      ? run_bare(scene, frames)
+                   : mode == "culling" ? run_culling(scene, frames)
+                                       : run_engine(scene, frames);
+  std::printf("RESULT %.4f %.4f %.2f %.4f %.4f %.4f %.4f %zu %zu %zu\n", r.load_s, r.frame_ms, peak_rss_mib(),
+              r.culled_ms, r.ratio, r.ratio_lo, r.ratio_hi, r.triangles, r.drawn, r.culled);
+  if (name != "demo") fs::remove_all(dir);
   return 0;
+}
+
+// Runs `exe CASE MODE` in a child process and parses its RESULT line; false when it skipped.
+bool child(const char* exe, const std::string& name, const std::string& mode, Result& r) {
+  const std::string command = std::string(exe) + " " + name + " " + mode;
+  std::FILE* p = popen(command.c_str(), "r");
+  if (!p) return false;
+  char line[512];
+  bool ok = false;
+  while (std::fgets(line, sizeof line, p))
+    if (std::strncmp(line, "RESULT ", 7) == 0)
+      ok = std::sscanf(line + 7, "%lf %lf %lf %lf %lf %lf %lf %zu %zu %zu", &r.load_s, &r.frame_ms, &r.peak_mib,
+                       &r.culled_ms, &r.ratio, &r.ratio_lo, &r.ratio_hi, &r.triangles, &r.drawn, &r.culled) == 10;
+  pclose(p);
+  return ok;
+}
+
+std::string spread(const std::vector<double>& v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f (%.2f-%.2f)", median(v), *std::min_element(v.begin(), v.end()),
+                *std::max_element(v.begin(), v.end()));
+  return buf;
 }
 
 }  // namespace
@@ -239,22 +353,47 @@ int run_case(const std::string& name, const std::string& mode, const std::string
 int main(int argc, char** argv) {
   const std::string source_dir = CG_BENCH_SOURCE_DIR, build_dir = CG_BENCH_BINARY_DIR;
   if (argc == 3) return run_case(argv[1], argv[2], source_dir, build_dir);
-  std::printf("headless %dx%d through OSMesa, median of %d frames\n", kSize, kSize, kFrames);
-  std::printf("%-11s %-6s %10s %10s %10s %10s %10s\n", "case", "path", "triangles", "load s", "frame ms",
-              "mesh MiB", "peak MiB");
+  const int rounds = argc == 2 ? std::max(1, std::atoi(argv[1])) : 5;
+  const std::string load_before = load_average();
+
+  std::printf("Engine (frustum culling off) against bare, %dx%d through OSMesa, %d pairs in turn; frame "
+              "ms: each process's median frame, then the median over the processes.\n\n",
+              kSize, kSize, rounds);
+  std::printf("| case | triangles | models | engine frame ms | bare frame ms | engine / bare (median, min-max) | "
+              "engine load s | bare load s | engine peak MiB | bare peak MiB |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
-  for (const char* name : {"teapot100", "tri4m", "models5000", "demo"})
-    for (const char* mode : {"engine", "bare"}) {
-      // The bare program draws static meshes only: the animated, textured demo has no floor here.
-      if (std::string(name) == "demo" && std::string(mode) == "bare") continue;
-      const pid_t pid = fork();
-      if (pid == 0) {
-        const char* args[] = {argv[0], name, mode, nullptr};
-        execv(argv[0], const_cast<char**>(args));
-        _exit(127);
-      }
-      int status = 0;
-      waitpid(pid, &status, 0);
+  for (const char* name : {"teapot100", "tri4m", "models5000", "belt100k"}) {
+    std::vector<double> ratio, ef, bf, el, bl, ep, bp;
+    Result e, b;
+    for (int r = 0; r < rounds; ++r) {
+      if (!child(argv[0], name, "engine", e) || !child(argv[0], name, "bare", b)) break;
+      ratio.push_back(e.frame_ms / b.frame_ms);
+      ef.push_back(e.frame_ms), bf.push_back(b.frame_ms), el.push_back(e.load_s), bl.push_back(b.load_s);
+      ep.push_back(e.peak_mib), bp.push_back(b.peak_mib);
     }
+    if (ratio.empty()) continue;
+    std::printf("| %s | %zu | %zu | %.1f | %.1f | %s | %.2f | %.2f | %.0f | %.0f |\n", name, e.triangles, e.drawn,
+                median(ef), median(bf), spread(ratio).c_str(), median(el), median(bl), median(ep), median(bp));
+    std::fflush(stdout);
+  }
+
+  std::printf("\nFrustum culling, frames alternately with culling on and off in one engine process (the "
+              "same camera and t), %s:\n\n",
+              "the culled frame's time over the full frame's");
+  std::printf("| case | models drawn | models culled | frame ms, culling on | frame ms, off | on / off (median, "
+              "min-max) |\n|---|---|---|---|---|---|\n");
+  for (const char* name : {"belt100k", "demo", "models5000"}) {
+    Result c;
+    if (!child(argv[0], name, "culling", c)) {
+      std::printf("| %s | skipped: build the example models first | | | | |\n", name);
+      continue;
+    }
+    std::printf("| %s | %zu | %zu | %.1f | %.1f | %.2f (%.2f-%.2f) |\n", name, c.drawn, c.culled, c.culled_ms,
+                c.frame_ms, c.ratio, c.ratio_lo, c.ratio_hi);
+    std::fflush(stdout);
+  }
+  std::printf("\nload average %s before, %s after; %s\n", load_before.c_str(), load_average().c_str(),
+              machine().c_str());
   return 0;
 }
