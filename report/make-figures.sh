@@ -31,7 +31,7 @@ if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
 targets="generator engine example_models"
-[ $bench = 1 ] && targets="$targets bench_render_bench bench_model_read_bench"
+[ $bench = 1 ] && targets="$targets bench_render_bench in_turn course_writer raw_write"
 [ -d "$official" ] && targets="$targets conformance_tests"
 # shellcheck disable=SC2086
 ninja -C "$build" -j"$jobs" $targets >/dev/null
@@ -294,23 +294,25 @@ if [ $bench = 1 ]; then
   "$build/bench/bench_render_bench" >"$data/bench-render.txt"
 fi
 if [ -f "$data/bench-render.txt" ]; then
-  printf 'Headless frame, 800x800, OSMesa llvmpipe\nms a frame\nengine\tbare GL\n' >"$data/bench-render.tsv"
-  awk '$2 == "engine" { e[$1] = $5; order[++n] = $1 } $2 == "bare" { b[$1] = $5 }
-       END { for (i = 1; i <= n; i++) printf "%s\t%s\t%s\n", order[i], e[order[i]], b[order[i]] }' \
+  # The first table of bench_render_bench: engine over bare, the median of runs in turn.
+  printf 'Headless frame time, engine over the bare GL program (runs in turn)\ntime / bare (1 = the floor)\nengine / bare\n' \
+    >"$data/bench-render.tsv"
+  awk -F'|' 'NF >= 12 && /^\| [a-z]/ && $2 !~ /case/ { c = $2; gsub(/ /, "", c); split($7, r, " "); printf "%s\t%s\n", c, r[1] }' \
     "$data/bench-render.txt" >>"$data/bench-render.tsv"
   "$figtool" bars "$figures/bench-render.png" "$data/bench-render.tsv"
 else
   say "no report/data/bench-render.txt: run with --bench to measure; render plot skipped"
 fi
-# The generator's figures: the project's recorded ones (bench/results/generator.md, its first
-# table) when present, else this script's own --bench run.
+# The generator's figures: the project's recorded ones (bench/results/generator.md) when present,
+# else this script's own --bench run: how many times the course writer's time the generator's is.
 gen_results=$root/bench/results/generator.md
 [ -f "$gen_results" ] || gen_results=$data/bench-generator.md
 if [ -f "$gen_results" ]; then
-  printf 'Generator: time to build and write\nseconds\nwall s\n' >"$data/bench-generator.tsv"
-  awk -F'|' '/^\| `/ { c = $2; gsub(/^ *`|` *$/, "", c); sub(/` \(indexed\)/, "", c); sub("examples/", "", c); sub(/ +$/, "", c);
-                       w = $3; gsub(/ /, "", w); printf "%s\t%s\n", c, w; rows++; next }
-             rows > 0 { exit }' "$gen_results" >>"$data/bench-generator.tsv"
+  printf 'Generator against a course writer (runs in turn)\ncourse writer time / generator time\nspeed-up\n' \
+    >"$data/bench-generator.tsv"
+  awk -F'|' '/^### `generator / { c = $0; sub(/^### `generator /, "", c); sub(/`.*/, "", c) }
+             /^\| course \|/ && c != "" { split($7, r, " "); printf "%s\t%s\n", c, r[1]; c = "" }' \
+    "$gen_results" >>"$data/bench-generator.tsv"
   "$figtool" bars "$figures/bench-generator.png" "$data/bench-generator.tsv"
 else
   say "no generator benchmark figures: run with --bench to measure; generator plot skipped"

@@ -1,7 +1,9 @@
 // in_turn: runs commands in turn (A B C A B C ...), a given number of rounds, and prints each
 // command's median wall time and the median and spread of its per-round ratio to the first
-// command. Runs taken minutes apart on these shared VMs differ by more than the effects we
-// measure; runs in turn see the same load, so their ratios hold.
+// command, and the median ratio of CPU time (user + system; the kernel counts it in ticks, so it
+// says little about runs of a few milliseconds, but much less disturbed by other load). Runs
+// taken minutes apart on these shared VMs differ by more than the effects we measure; runs in
+// turn see the same load, so their ratios hold.
 //
 // Usage: in_turn [--rounds N] [--warmup N] [--remove FILE]... LABEL=COMMAND ...
 //   COMMAND is split on spaces and run directly (no shell). --remove FILE deletes FILE before
@@ -135,16 +137,22 @@ int main(int argc, char** argv) {
   const std::string load_after = load_average();
 
   const Command& base = commands.front();
-  std::printf("| command | wall ms (median) | user ms | sys ms | page faults | time / %s (median, min-max) |\n",
-              base.label.c_str());
-  std::printf("|---|---|---|---|---|---|\n");
+  std::printf("| command | wall ms (median) | user ms | sys ms | page faults | time / %s (median, min-max) | "
+              "CPU time / %s (median) |\n",
+              base.label.c_str(), base.label.c_str());
+  std::printf("|---|---|---|---|---|---|---|\n");
   for (const Command& c : commands) {
-    std::vector<double> ratio;
-    for (int r = 0; r < rounds; ++r) ratio.push_back(c.wall_ms[r] / base.wall_ms[r]);
+    std::vector<double> ratio, cpu_ratio;
+    for (int r = 0; r < rounds; ++r) {
+      ratio.push_back(c.wall_ms[r] / base.wall_ms[r]);
+      const double base_cpu = base.user_ms[r] + base.sys_ms[r];
+      if (base_cpu > 0) cpu_ratio.push_back((c.user_ms[r] + c.sys_ms[r]) / base_cpu);
+    }
     const auto [lo, hi] = std::minmax_element(ratio.begin(), ratio.end());
-    std::printf("| %s | %s | %s | %s | %.0f | %s (%s-%s) |\n", c.label.c_str(), number(median(c.wall_ms)).c_str(),
+    std::printf("| %s | %s | %s | %s | %.0f | %s (%s-%s) | %s |\n", c.label.c_str(), number(median(c.wall_ms)).c_str(),
                 number(median(c.user_ms)).c_str(), number(median(c.sys_ms)).c_str(), median(c.faults),
-                number(median(ratio)).c_str(), number(*lo).c_str(), number(*hi).c_str());
+                number(median(ratio)).c_str(), number(*lo).c_str(), number(*hi).c_str(),
+                cpu_ratio.empty() ? "-" : number(median(cpu_ratio)).c_str());
   }
   std::printf("\n%d rounds in turn after %d warm-up; load average %s before, %s after; %s\n", rounds, warmup,
               load_before.c_str(), load_after.c_str(), machine().c_str());
