@@ -295,7 +295,7 @@ if [ $bench = 1 ]; then
 fi
 if [ -f "$data/bench-render.txt" ]; then
   # The first table of bench_render_bench: engine over bare, the median of runs in turn.
-  printf 'Headless frame time, engine over the bare GL program (runs in turn)\ntime / bare (1 = the floor)\nengine / bare\n' \
+  printf 'Frame time, engine / bare GL\ntime / bare (1 = the floor)\nengine / bare\n' \
     >"$data/bench-render.tsv"
   awk -F'|' 'NF >= 12 && /^\| [a-z]/ && $2 !~ /case/ { c = $2; gsub(/ /, "", c); split($7, r, " "); printf "%s\t%s\n", c, r[1] }' \
     "$data/bench-render.txt" >>"$data/bench-render.tsv"
@@ -308,7 +308,7 @@ fi
 gen_results=$root/bench/results/generator.md
 [ -f "$gen_results" ] || gen_results=$data/bench-generator.md
 if [ -f "$gen_results" ]; then
-  printf 'Generator against a course writer (runs in turn)\ncourse writer time / generator time\nspeed-up\n' \
+  printf 'Course writer / generator\ncourse writer time / generator time\nspeed-up\n' \
     >"$data/bench-generator.tsv"
   awk -F'|' '/^### `generator / { c = $0; sub(/^### `generator /, "", c); sub(/`.*/, "", c) }
              /^\| course \|/ && c != "" { split($7, r, " "); printf "%s\t%s\n", c, r[1]; c = "" }' \
