@@ -15,13 +15,13 @@
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "cg/float_text.hpp"
 #include "primitives/primitives.hpp"
+#include "tools/machine_info.hpp"
 
 namespace cg::bench {
 char* exact_format_float(char* out, float x);
@@ -40,12 +40,6 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-std::string load_average() {
-  std::ifstream f("/proc/loadavg");
-  std::string a, b, c;
-  f >> a >> b >> c;
-  return a + " " + b + " " + c;
-}
 
 using Formatter = char* (*)(char*, float);
 
@@ -86,7 +80,7 @@ void run(const char* what, const std::vector<float>& values, int rounds) {
 
 int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 31;
-  const std::string load_before = load_average();
+  const std::string load_before = cg::bench::load_average();
   std::vector<float> sphere;
   for (const cg::Vertex& v : cg::primitives::sphere(1, 300, 300).vertices)
     sphere.insert(sphere.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y});
@@ -96,7 +90,7 @@ int main(int argc, char** argv) {
   for (float& x : random) x = spread(engine);
   run("sphere 1 300 300, every vertex number", sphere, rounds);
   run("uniform random in [-1, 1]", random, rounds);
-  std::printf("\n%d rounds in turn, CPU time of this thread; load average %s before, %s after\n", rounds,
-              load_before.c_str(), load_average().c_str());
+  std::printf("\n%d rounds in turn, CPU time of this thread; load average %s before, %s after; %s\n", rounds,
+              load_before.c_str(), cg::bench::load_average().c_str(), cg::bench::machine().c_str());
   return 0;
 }

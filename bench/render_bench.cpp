@@ -25,9 +25,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -42,6 +39,7 @@
 #include "render/gl.hpp"
 #include "render/view_setup.hpp"
 #include "scene/scene.hpp"
+#include "tools/machine_info.hpp"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -78,23 +76,7 @@ std::string scratch() {
   return dir.string();
 }
 
-std::string load_average() {
-  std::ifstream f("/proc/loadavg");
-  std::string a, b, c;
-  f >> a >> b >> c;
-  return a + " " + b + " " + c;
-}
 
-std::string machine() {
-  std::ifstream f("/proc/cpuinfo");
-  std::string line, model = "unknown CPU";
-  while (std::getline(f, line))
-    if (line.rfind("model name", 0) == 0) {
-      model = line.substr(line.find(':') + 2);
-      break;
-    }
-  return model + ", " + std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " CPUs online";
-}
 
 std::string translate_scale(float x, float y, float z, float s) {
   char buf[200];
@@ -354,7 +336,7 @@ int main(int argc, char** argv) {
   const std::string source_dir = CG_BENCH_SOURCE_DIR, build_dir = CG_BENCH_BINARY_DIR;
   if (argc == 3) return run_case(argv[1], argv[2], source_dir, build_dir);
   const int rounds = argc == 2 ? std::max(1, std::atoi(argv[1])) : 5;
-  const std::string load_before = load_average();
+  const std::string load_before = cg::bench::load_average();
 
   std::printf("Engine (frustum culling off) against bare, %dx%d through OSMesa, %d pairs in turn; frame "
               "ms: each process's median frame, then the median over the processes.\n\n",
@@ -393,7 +375,7 @@ int main(int argc, char** argv) {
                 c.frame_ms, c.ratio, c.ratio_lo, c.ratio_hi);
     std::fflush(stdout);
   }
-  std::printf("\nload average %s before, %s after; %s\n", load_before.c_str(), load_average().c_str(),
-              machine().c_str());
+  std::printf("\nload average %s before, %s after; %s\n", load_before.c_str(), cg::bench::load_average().c_str(),
+              cg::bench::machine().c_str());
   return 0;
 }

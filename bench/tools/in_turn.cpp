@@ -19,10 +19,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "machine_info.hpp"
 
 namespace {
 
@@ -36,23 +37,7 @@ struct Sample {
   double wall_ms, user_ms, sys_ms, faults;
 };
 
-std::string load_average() {
-  std::ifstream f("/proc/loadavg");
-  std::string a, b, c;
-  f >> a >> b >> c;
-  return a + " " + b + " " + c;
-}
 
-std::string machine() {
-  std::ifstream f("/proc/cpuinfo");
-  std::string line, model = "unknown CPU";
-  while (std::getline(f, line))
-    if (line.rfind("model name", 0) == 0) {
-      model = line.substr(line.find(':') + 2);
-      break;
-    }
-  return model + ", " + std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " CPUs online";
-}
 
 Sample run(const Command& c, const std::vector<std::string>& remove) {
   for (const std::string& f : remove) std::remove(f.c_str());
@@ -125,7 +110,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: in_turn [--rounds N] [--warmup N] [--remove FILE]... LABEL=COMMAND ...\n");
     return 2;
   }
-  const std::string load_before = load_average();
+  const std::string load_before = cg::bench::load_average();
   for (int w = 0; w < warmup; ++w)
     for (const Command& c : commands) run(c, remove);
   for (int r = 0; r < rounds; ++r)
@@ -134,7 +119,7 @@ int main(int argc, char** argv) {
       c.wall_ms.push_back(s.wall_ms), c.user_ms.push_back(s.user_ms), c.sys_ms.push_back(s.sys_ms);
       c.faults.push_back(s.faults);
     }
-  const std::string load_after = load_average();
+  const std::string load_after = cg::bench::load_average();
 
   const Command& base = commands.front();
   std::printf("| command | wall ms (median) | user ms | sys ms | page faults | time / %s (median, min-max) | "
@@ -155,6 +140,6 @@ int main(int argc, char** argv) {
                 cpu_ratio.empty() ? "-" : number(median(cpu_ratio)).c_str());
   }
   std::printf("\n%d rounds in turn after %d warm-up; load average %s before, %s after; %s\n", rounds, warmup,
-              load_before.c_str(), load_after.c_str(), machine().c_str());
+              load_before.c_str(), load_after.c_str(), cg::bench::machine().c_str());
   return 0;
 }
