@@ -1,5 +1,6 @@
 // Primitives of revolution about Y: sphere, cone, cylinder, torus, ring.
 #include <cmath>
+#include <vector>
 
 #include "grid.hpp"
 #include "primitives.hpp"
@@ -68,14 +69,26 @@ Mesh sphere(float radius, int slices, int stacks) {
   Mesh mesh;
   const std::size_t s = static_cast<std::size_t>(slices), t = static_cast<std::size_t>(stacks);
   reserve(mesh, (s + 1) * (t + 1), 2 * s * (t - 1));
+  // The same sines and cosines as computing them at every vertex, computed once a column and
+  // once a row (a million vertices need two thousand, not two million).
+  std::vector<double> sin_lon(s), cos_lon(s);
+  for (std::size_t i = 0; i < s; ++i) {
+    const double lon = kTau * static_cast<double>(i) / slices;
+    sin_lon[i] = std::sin(lon), cos_lon[i] = std::cos(lon);
+  }
+  int row = -1;
+  double sin_lat = 0, cos_lat = 0;
   add_grid(mesh, slices, stacks, Collapse::kBoth, [&](int i, int j) {
     const bool pole = j == 0 || j == stacks;
-    const double lat = -kTau / 4 + kTau / 2 * j / stacks;
-    const double lon = kTau * (i % slices) / slices;
+    if (j != row) {
+      const double lat = -kTau / 4 + kTau / 2 * j / stacks;
+      sin_lat = std::sin(lat), cos_lat = std::cos(lat), row = j;
+    }
+    const std::size_t column = static_cast<std::size_t>(i % slices);
     const glm::vec3 n = pole ? glm::vec3(0.0f, j == 0 ? -1.0f : 1.0f, 0.0f)
-                             : glm::vec3(static_cast<float>(std::cos(lat) * std::sin(lon)),
-                                         static_cast<float>(std::sin(lat)),
-                                         static_cast<float>(std::cos(lat) * std::cos(lon)));
+                             : glm::vec3(static_cast<float>(cos_lat * sin_lon[column]),
+                                         static_cast<float>(sin_lat),
+                                         static_cast<float>(cos_lat * cos_lon[column]));
     // At a pole every copy sits on the axis; its u is its cell's middle so the texture does not
     // twist towards the seam.
     const float u = pole ? static_cast<float>(collapsed_cell_middle(i, slices, j == stacks) / slices)
