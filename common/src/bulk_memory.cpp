@@ -42,4 +42,23 @@ BulkBuffer::BulkBuffer(std::size_t bytes) : size_(bytes) {
 
 void BulkBuffer::Free::operator()(char* p) const { std::free(p); }
 
+void* map_block(std::size_t bytes) {
+#if defined(__linux__)
+  void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) throw std::bad_alloc();
+  return p;
+#else
+  return ::operator new(bytes);
+#endif
+}
+
+void unmap_block(void* block, std::size_t bytes) {
+#if defined(__linux__)
+  ::munmap(block, bytes);
+#else
+  (void)bytes;
+  ::operator delete(block);
+#endif
+}
+
 }  // namespace cg

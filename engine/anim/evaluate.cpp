@@ -70,24 +70,29 @@ glm::mat4 transform_matrix(const scene::Transform& transform, double t) {
       transform.op);
 }
 
-Animator::Animator(const scene::Scene& scene) : scene_(scene), steps_(scene.groups.size()) {
+Animator::Animator(const scene::Scene& scene) : scene_(scene) {
+  std::size_t transforms = 0;
+  for (const scene::Group& group : scene.groups) transforms += group.transforms.size();
+  steps_.reserve(transforms);  // at most one step a transform
+  first_step_.reserve(scene.groups.size() + 1);
   for (std::size_t g = 0; g < scene.groups.size(); ++g) {
-    std::vector<Step>& steps = steps_[g];
+    first_step_.push_back(static_cast<std::uint32_t>(steps_.size()));
     bool open_run = false;  // the last step is a static run still taking products
     for (const scene::Transform& tr : scene.groups[g].transforms) {
       const bool timed = std::holds_alternative<scene::TimedRotate>(tr.op) ||
                          std::holds_alternative<scene::TimedTranslate>(tr.op);
       if (timed) {
         const auto* spin = std::get_if<scene::TimedRotate>(&tr.op);
-        steps.push_back({glm::mat4(1.0f), &tr, spin ? safe_axis(spin->axis) : glm::vec3(0.0f, 1.0f, 0.0f)});
+        steps_.push_back({glm::mat4(1.0f), &tr, spin ? safe_axis(spin->axis) : glm::vec3(0.0f, 1.0f, 0.0f)});
         open_run = false;
       } else {
-        if (!open_run) steps.push_back({glm::mat4(1.0f), nullptr});
-        steps.back().fixed = steps.back().fixed * transform_matrix(tr, 0.0);
+        if (!open_run) steps_.push_back({glm::mat4(1.0f), nullptr});
+        steps_.back().fixed = steps_.back().fixed * transform_matrix(tr, 0.0);
         open_run = true;
       }
     }
   }
+  first_step_.push_back(static_cast<std::uint32_t>(steps_.size()));
   group_world_.resize(scene.groups.size());
   for (const scene::Group& group : scene.groups) {
     model_count_ += group.models.size();
@@ -160,16 +165,16 @@ glm::mat3 axis_rotation(float radians, const glm::vec3& a) {
 void Animator::evaluate(double t, Frame& out) {
   out.items.clear();
   out.paths.clear();
-  // The exact sizes at once: grown by doubling instead, the first frame leaves a trail of freed
-  // blocks at the top of the heap that glibc then trims and the GL driver re-faults in every
-  // draw loop (bench/results/render.md: 1 574 brk calls a run against 309).
+  // The exact sizes at once (grown by doubling, the first frame would leave a trail of freed
+  // blocks behind).
   out.items.reserve(model_count_);
   out.paths.reserve(path_count_);
   // Pre-order storage means every parent's matrix is ready before its children need it.
   for (std::size_t g = 0; g < scene_.groups.size(); ++g) {
     const scene::Group& group = scene_.groups[g];
     glm::mat4 m = group.parent >= 0 ? group_world_[static_cast<std::size_t>(group.parent)] : glm::mat4(1.0f);
-    for (const Step& step : steps_[g]) {
+    for (std::uint32_t k = first_step_[g]; k < first_step_[g + 1]; ++k) {
+      const Step& step = steps_[k];
       if (!step.timed) {
         multiply_affine(m, step.fixed);
         continue;

@@ -1,10 +1,12 @@
 #pragma once
 // The scene at time t: a pure function. The same (scene, t) always gives the same frame, whatever
 // was evaluated before, so the window, the headless renderer and the tests agree.
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "cg/bulk_memory.hpp"
 #include "scene/scene.hpp"
 
 namespace cg::anim {
@@ -25,9 +27,10 @@ struct PathInstance {
   const scene::TimedTranslate* path = nullptr;
 };
 
+// Lists of one frame, rewritten every frame: kept out of the brk heap (cg::MappedAllocator).
 struct Frame {
-  std::vector<DrawItem> items;
-  std::vector<PathInstance> paths;
+  MappedVector<DrawItem> items;
+  MappedVector<PathInstance> paths;
 };
 
 // The matrix of one transform at time t (seconds). Timed parts reduce t modulo their period in
@@ -54,8 +57,9 @@ class Animator {
     glm::vec3 axis{0.0f, 1.0f, 0.0f};          // a timed rotate's axis, made unit once
   };
   const scene::Scene& scene_;
-  std::vector<std::vector<Step>> steps_;  // per group
-  std::vector<glm::mat4> group_world_;
+  MappedVector<Step> steps_;             // every group's, in group order
+  std::vector<std::uint32_t> first_step_;  // group g's steps are [first_step_[g], first_step_[g + 1])
+  MappedVector<glm::mat4> group_world_;
   std::size_t model_count_ = 0;  // what one frame holds: evaluate() reserves it
   std::size_t path_count_ = 0;
 };

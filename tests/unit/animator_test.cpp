@@ -50,8 +50,8 @@ TEST(Animator, equals_composing_every_transform_in_document_order) {
   }
 }
 
-// A frame's lists are sized once, exactly: grown by doubling they left freed blocks at the top
-// of the heap that glibc trimmed and the GL driver re-faulted in every draw loop.
+// A frame's lists are sized once, exactly, and (being large) mapped outside the brk heap; see
+// cg::MappedAllocator for why the heap matters.
 TEST(Animator, fills_a_frame_in_one_allocation_of_the_exact_size) {
   Scene s;
   s.meshes.resize(1);

@@ -42,3 +42,45 @@ class BulkBuffer {
 };
 
 }  // namespace cg
+
+namespace cg {
+
+// Blocks of at least this size come from MappedAllocator's own mappings.
+inline constexpr std::size_t kMappedBytes = std::size_t{64} << 10;
+
+void* map_block(std::size_t bytes);              // throws std::bad_alloc
+void unmap_block(void* block, std::size_t bytes);
+
+// A std::allocator for long-lived arrays that are rewritten every frame (the frame's draw list,
+// the world matrices): blocks of kMappedBytes or more are mapped from the kernel on their own
+// instead of taken from the brk heap. Held there, they would fill the free space that scene
+// loading leaves in the heap, where the GL driver otherwise recycles its per-frame memory; the
+// driver's blocks then cycle at the heap's top, which glibc trims and the next frame faults in
+// again (bench/results/render.md, models5000).
+template <typename T>
+struct MappedAllocator {
+  using value_type = T;
+  MappedAllocator() = default;
+  template <typename U>
+  MappedAllocator(const MappedAllocator<U>&) noexcept {}
+
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes >= kMappedBytes) return static_cast<T*>(map_block(bytes));
+    return static_cast<T*>(::operator new(bytes));
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes >= kMappedBytes) unmap_block(p, bytes);
+    else ::operator delete(p);
+  }
+  template <typename U>
+  bool operator==(const MappedAllocator<U>&) const noexcept {
+    return true;
+  }
+};
+
+template <typename T>
+using MappedVector = std::vector<T, MappedAllocator<T>>;
+
+}  // namespace cg
