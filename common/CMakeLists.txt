@@ -11,6 +11,9 @@ add_library(cg_common STATIC
   src/catmull_rom.cpp
   src/image.cpp
   src/text_buffer.cpp
+  src/bulk_memory.cpp
+  src/chunked_text.cpp
+  src/png_write.cpp
   # glTF 2.0 writing (the generator's .glb/.gltf, the engine's --export)
   src/gltf_document.cpp
   src/gltf_material.cpp
@@ -20,7 +23,11 @@ add_library(cg_common STATIC
 )
 target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
-target_link_libraries(cg_common PUBLIC cg_glm Threads::Threads PRIVATE stb)
+find_package(fmt REQUIRED)  # Dragonbox: shortest float text (float_text.cpp); header-only: one
+                            # shared library fewer to load in every generator run
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET GLOBAL spng)  # PNG writing (png_write.cpp)
+target_link_libraries(cg_common PUBLIC cg_glm Threads::Threads PRIVATE stb fmt::fmt-header-only PkgConfig::SPNG)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(cg_common PUBLIC nlohmann_json::nlohmann_json)
 

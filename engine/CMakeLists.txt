@@ -30,6 +30,9 @@ add_library(cg_engine_core STATIC
   export/node_tree.cpp
   export/assets_export.cpp
   export/scene_export.cpp
+  cull/frustum.cpp
+  output/png_sequence.cpp
+  output/background_sink.cpp
 )
 target_include_directories(cg_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2 stb cg_import)

@@ -59,6 +59,7 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
     else if (a == "--no-textures") o.render.textures = false;
     else if (a == "--mipmaps") o.render.mipmaps = true;
     else if (a == "--no-cull") o.render.cull_back_faces = false;
+    else if (a == "--no-frustum-culling") o.render.frustum_culling = false;
     else if (a == "--script") o.script = value();
     else if (a == "--no-ui") o.ui = false;
     else if (a == "--export") o.export_path = value();
@@ -104,6 +105,7 @@ std::string engine_usage() {
          "  --no-textures     ignore the scene's textures\n"
          "  --mipmaps         smooth distant textures (trilinear mipmaps; default: as the staff)\n"
          "  --no-cull         draw back faces too\n"
+         "  --no-frustum-culling  submit every model, even those wholly out of view (same picture)\n"
          "  --script FILE     window: replay the input script FILE (see docs/engine.md)\n"
          "  --no-ui           window: start without the panel (u shows it)\n"
          "  --export FILE.glb|FILE.gltf   write the scene as glTF 2.0 (no window; no display\n"

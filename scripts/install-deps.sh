@@ -12,7 +12,7 @@ packages=(
   libosmesa6-dev                            # headless rendering with OSMesa (the test suite)
   libtinyxml2-dev                           # scene files
   libglm-dev                                # vector and matrix maths
-  libstb-dev                                # PNG/JPEG reading and PNG writing
+  libstb-dev                                # PNG/JPEG reading
   libgtest-dev                              # tests
   xvfb xauth xdotool                        # driving the real window in tests
   clang libclang-rt-14-dev                  # libFuzzer targets (scripts/fuzz.sh)
@@ -21,6 +21,8 @@ packages=(
   libtinygltf-dev                           # reading glTF models (<model file="x.glb">)
   libassimp-dev                             # reading PLY, STL and OBJ-with-materials models
   ffmpeg                                    # frames of the staff's test_3_1.mp4 (report/make-figures.sh)
+  libfmt-dev                                # Dragonbox: shortest float text in model files
+  libspng-dev                               # fast PNG writing (headless frames, screenshots)
 )
 # node and npm run the Khronos glTF-Validator in the tests (tests/gltf_validator). A node already
 # installed (from any source, which may bundle its own npm) is kept.

@@ -42,7 +42,7 @@ struct WindowState {
   std::unique_ptr<ui::ImGuiLayer> imgui;
   ui::Panel panel;
   anim::Frame frame;
-  render::FrameStats stats;
+  render::FrameStats stats;  // the last frame's, for the title and the panel
   view::FrameTimes frame_times;
   double cycle = 0.0;  // of the scene now shown
   std::string title;
@@ -106,9 +106,9 @@ void update_title(int now_ms, bool force) {
   g->title_since_ms = now_ms;
   const view::SceneClock& c = g->viewer->clock();
   char text[256];
-  std::snprintf(text, sizeof text, "%s - %.0f fps - t=%.1f s%s - %s camera", g->title.c_str(),
-                g->frame_times.fps(), c.time(), c.paused() ? " (paused)" : "",
-                view::camera_mode_name(g->viewer->mode()));
+  std::snprintf(text, sizeof text, "%s - %.0f fps - t=%.1f s%s - %s camera - %zu models drawn, %zu culled",
+                g->title.c_str(), g->frame_times.fps(), c.time(), c.paused() ? " (paused)" : "",
+                view::camera_mode_name(g->viewer->mode()), g->stats.models_drawn, g->stats.models_culled);
   std::string title = text;
   const std::string& error = g->live->reload().error();
   if (!error.empty()) title = g->title + " - RELOAD FAILED: " + error;
