@@ -10,7 +10,6 @@ add_library(cg_common STATIC
   src/patch.cpp
   src/catmull_rom.cpp
   src/image.cpp
-  src/text_buffer.cpp
   src/bulk_memory.cpp
   src/chunked_text.cpp
   src/png_write.cpp
