@@ -2,6 +2,8 @@
 add_library(cg_common STATIC
   src/mesh.cpp
   src/text.cpp
+  src/error.cpp
+  src/input_file.cpp
   src/output_file.cpp
   src/float_text.cpp
   src/model_write.cpp
@@ -10,6 +12,7 @@ add_library(cg_common STATIC
   src/patch.cpp
   src/catmull_rom.cpp
   src/image.cpp
+  src/image_header.cpp
   src/text_buffer.cpp
 )
 target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)

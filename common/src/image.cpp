@@ -1,58 +1,94 @@
 #include "cg/image.hpp"
 
-#include <cstdio>
 #include <cstring>
 
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
 #include "cg/error.hpp"
+#include "cg/input_file.hpp"
 #include "cg/output_file.hpp"
+#include "cg/text.hpp"
+#include "image_header.hpp"
 
 namespace cg {
 
 namespace {
 
-// A PNG's size from its IHDR chunk (stb refuses to describe PNGs past 2^30 bytes decoded, and
-// then says only "unknown image type"). False when `f` is not a PNG.
-bool png_size(std::FILE* f, int& width, int& height) {
-  unsigned char header[24];
-  std::fseek(f, 0, SEEK_SET);
-  if (std::fread(header, 1, sizeof header, f) != sizeof header) return false;
-  if (std::memcmp(header, "\x89PNG\r\n\x1a\n", 8) != 0 || std::memcmp(header + 12, "IHDR", 4) != 0)
-    return false;
-  auto be32 = [&](int at) {
-    return (static_cast<std::uint32_t>(header[at]) << 24) | (static_cast<std::uint32_t>(header[at + 1]) << 16) |
-           (static_cast<std::uint32_t>(header[at + 2]) << 8) | header[at + 3];
-  };
-  const std::uint32_t w = be32(16), h = be32(20);
-  width = w > 0x7fffffffu ? 0x7fffffff : static_cast<int>(w);
-  height = h > 0x7fffffffu ? 0x7fffffff : static_cast<int>(h);
-  return true;
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw UserError(SourcePos{path, 0}, what); }
+
+// stb_image's reasons are terse ("outofdata", "bad huffman code"); the common ones in words.
+std::string decode_failure(const std::string& format) {
+  const char* raw = stbi_failure_reason();
+  const std::string why = raw ? raw : "";
+  if (why == "outofdata" || why == "unexpected end")
+    return "the file ends inside the image data (truncated)";
+  if (why == "outofmem") return "not enough memory to decode it";
+  if (why.empty()) return "the " + format + " data is corrupt or truncated";
+  return "the " + format + " data is corrupt (the decoder says \"" + why + "\")";
 }
+
+// stb reads through these, from the already opened file.
+struct Source {
+  InputFile* file;
+  std::uint64_t position = 0;
+};
+
+int read_callback(void* user, char* data, int size) {
+  auto* s = static_cast<Source*>(user);
+  const std::size_t got = s->file->read_at(s->position, data, static_cast<std::size_t>(size));
+  s->position += got;
+  return static_cast<int>(got);
+}
+
+void skip_callback(void* user, int n) {
+  auto* s = static_cast<Source*>(user);
+  if (n < 0 && static_cast<std::uint64_t>(-static_cast<long long>(n)) > s->position) s->position = 0;
+  else s->position += static_cast<std::uint64_t>(static_cast<long long>(n));
+}
+
+int eof_callback(void* user) {
+  auto* s = static_cast<Source*>(user);
+  return s->position >= s->file->size() ? 1 : 0;
+}
+
+std::string dimensions(std::uint64_t w, std::uint64_t h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 }  // namespace
 
 Image read_image(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw UserError(SourcePos{path, 0}, std::string("cannot open image: ") + std::strerror(errno));
+  InputFile file(path, "image");
+  const image_header::Header header = image_header::read_header(
+      [&](std::uint64_t offset, unsigned char* out, std::size_t n) { return file.read_at(offset, out, n); },
+      file.size());
+  if (header.format.empty()) {
+    if (file.size() == 0) fail(path, "the image file is empty");
+    fail(path, std::string("not an image this engine reads (it reads ") + image_header::kReadableFormats + ")");
+  }
+  if (!header.problem.empty()) fail(path, header.format + ": " + header.problem);
+  const std::string size = dimensions(header.width, header.height);
+  if (header.width == 0 || header.height == 0) fail(path, header.format + " header says the image is " + size + ": no pixels");
+  if (header.width > static_cast<std::uint64_t>(kMaxImageSide) || header.height > static_cast<std::uint64_t>(kMaxImageSide))
+    fail(path, "image is " + size + "; the limit is " + std::to_string(kMaxImageSide) + " pixels a side");
+  if (header.width * header.height > kMaxImagePixels)
+    fail(path, "image is " + size + " (" + std::to_string(header.width * header.height / 1'000'000) +
+                   " million pixels); the limit is " + std::to_string(kMaxImagePixels / 1'000'000) +
+                   " million (8192x8192)");
+  if (file.size() < header.min_file_bytes)
+    fail(path, header.format + " header says " + size + " pixels, which takes at least " +
+                   human_bytes(header.min_file_bytes) + "; the file has " + human_bytes(file.size()) +
+                   ": it is truncated, or its header is wrong");
+
+  Source source{&file};
+  const stbi_io_callbacks callbacks{read_callback, skip_callback, eof_callback};
   int w = 0, h = 0, channels = 0;
-  if (!stbi_info_from_file(f, &w, &h, &channels) && !png_size(f, w, h)) {
-    std::fclose(f);
-    throw UserError(SourcePos{path, 0}, std::string("not an image this engine can read (") +
-                                            stbi_failure_reason() + ")");
+  unsigned char* data = stbi_load_from_callbacks(&callbacks, &source, &w, &h, &channels, 4);
+  if (!data) fail(path, decode_failure(header.format));
+  if (static_cast<std::uint64_t>(w) != header.width || static_cast<std::uint64_t>(h) != header.height) {
+    stbi_image_free(data);
+    fail(path, "the " + header.format + " decoder read " + dimensions(w, h) + " pixels, the header says " + size +
+                   " (corrupt)");
   }
-  if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide) {
-    std::fclose(f);
-    throw UserError(SourcePos{path, 0}, "image is " + std::to_string(w) + "x" + std::to_string(h) +
-                                            "; the limit is " + std::to_string(kMaxImageSide) +
-                                            " pixels a side");
-  }
-  std::fseek(f, 0, SEEK_SET);
-  unsigned char* data = stbi_load_from_file(f, &w, &h, &channels, 4);
-  std::fclose(f);
-  if (!data)
-    throw UserError(SourcePos{path, 0}, std::string("cannot decode image (") + stbi_failure_reason() + ")");
   Image image;
   image.width = w;
   image.height = h;

@@ -1,10 +1,6 @@
 // Reading model files of every form the toolchain knows, told by content (docs/formats.md).
-#include <sys/stat.h>
-
-#include <cerrno>
+#include <algorithm>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <limits>
 #include <optional>
 
@@ -78,12 +74,24 @@ Header parse_header(const LineReader& r, std::string_view line) {
   return h;
 }
 
-Mesh parse_cg3d(LineReader& r, std::string_view header_line, std::size_t text_size) {
+// Counts from a header are believed only as far as the data goes: room for the first
+// kFirstReserve items is made at once, for the rest once that many lines have been read.
+constexpr std::uint64_t kFirstReserve = std::uint64_t{1} << 20;
+
+template <typename T>
+void make_room(std::vector<T>& v, std::uint64_t count) {
+  if (v.size() == v.capacity()) v.reserve(static_cast<std::size_t>(v.size() == 0 ? std::min(count, kFirstReserve) : count));
+}
+
+Mesh parse_cg3d(LineReader& r, std::string_view header_line, std::uint64_t text_size) {
   const Header h = parse_header(r, header_line);
-  // Each vertex line takes at least 6 bytes ("0 0 0\n"), each index line 6: a count beyond what
-  // the text can hold is a lie, refused before allocating.
-  // (Both counts are checked before 3 x triangles is formed, which could wrap past 2^64.)
-  if (h.vertices > text_size / 6 || h.triangles > text_size / 6)
+  const int expected = 3 + ((h.attributes & kNormal) ? 3 : 0) + ((h.attributes & kTexCoord) ? 2 : 0);
+  // A vertex line takes at least two bytes a number ("0 0 0\n"), an index line six: counts
+  // beyond what the text can hold are a lie, refused before anything is allocated. (Each count is
+  // checked alone first, so that the sums and 3 x triangles below cannot wrap.)
+  const std::uint64_t vertex_line = 2 * static_cast<std::uint64_t>(expected);
+  if (h.vertices > text_size / vertex_line || h.triangles > text_size / 6 ||
+      h.vertices * vertex_line + (h.indexed ? h.triangles * 6 : 0) > text_size)
     r.fail("header promises more data than the file holds (" + std::to_string(text_size) +
            " bytes): the file is truncated or the header is wrong");
   const std::uint64_t corner_count = h.triangles * 3;
@@ -95,38 +103,39 @@ Mesh parse_cg3d(LineReader& r, std::string_view header_line, std::size_t text_si
 
   Mesh mesh;
   mesh.attributes = h.attributes;
-  mesh.vertices.resize(h.vertices);
-  const int expected = 3 + ((h.attributes & kNormal) ? 3 : 0) + ((h.attributes & kTexCoord) ? 2 : 0);
   std::string_view line, f[9];
-  for (auto& v : mesh.vertices) {
+  for (std::uint64_t k = 0; k < h.vertices; ++k) {
     if (!r.next(line)) r.fail("file ends early: expected " + std::to_string(h.vertices) + " vertices");
     const int n = split_fields(line, f, 8);
     if (n != expected)
       r.fail("vertex line needs " + std::to_string(expected) + " numbers, has " +
              (n > 8 ? std::string("more") : std::to_string(n)));
-    int k = 0;
+    make_room(mesh.vertices, h.vertices);
+    Vertex& v = mesh.vertices.emplace_back();
     v.position = {field_float(r, f[0]), field_float(r, f[1]), field_float(r, f[2])};
-    k = 3;
+    int c = 3;
     if (h.attributes & kNormal) {
-      v.normal = {field_float(r, f[k]), field_float(r, f[k + 1]), field_float(r, f[k + 2])};
-      k += 3;
+      v.normal = {field_float(r, f[c]), field_float(r, f[c + 1]), field_float(r, f[c + 2])};
+      c += 3;
     }
-    if (h.attributes & kTexCoord) v.uv = {field_float(r, f[k]), field_float(r, f[k + 1])};
+    if (h.attributes & kTexCoord) v.uv = {field_float(r, f[c]), field_float(r, f[c + 1])};
   }
   if (h.indexed) {
-    mesh.indices.resize(corner_count);
     for (std::uint64_t t = 0; t < h.triangles; ++t) {
       if (!r.next(line))
         r.fail("file ends early: expected " + std::to_string(h.triangles) + " triangles");
       if (split_fields(line, f, 3) != 3) r.fail("triangle line needs three vertex indices");
+      std::uint32_t corner[3];
       for (int c = 0; c < 3; ++c) {
         auto idx = parse_int(f[c]);
         if (!idx) r.fail("expected a vertex index, got " + quoted(f[c]));
         if (*idx < 0 || static_cast<std::uint64_t>(*idx) >= h.vertices)
           r.fail("vertex index " + std::to_string(*idx) + " out of range (the file has " +
                  std::to_string(h.vertices) + " vertices)");
-        mesh.indices[3 * t + c] = static_cast<std::uint32_t>(*idx);
+        corner[c] = static_cast<std::uint32_t>(*idx);
       }
+      make_room(mesh.indices, corner_count);
+      mesh.indices.insert(mesh.indices.end(), corner, corner + 3);
     }
   }
   if (r.next(line)) r.fail("unexpected data after the last " + std::string(h.indexed ? "triangle" : "vertex"));
@@ -207,18 +216,10 @@ Mesh parse_model(std::string_view text, const std::string& name) {
   return parse_lines(r, text.size(), name);
 }
 
-Mesh read_model_file(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw UserError(SourcePos{path, 0}, std::string("cannot open: ") + std::strerror(errno));
-  struct Closer {
-    std::FILE* f;
-    ~Closer() { std::fclose(f); }
-  } closer{f};
-  struct stat info {};
-  if (fstat(fileno(f), &info) != 0 || S_ISDIR(info.st_mode))
-    throw UserError(SourcePos{path, 0}, "cannot read (is it a folder?)");
-  LineReader r(f, path);
-  return parse_lines(r, static_cast<std::uint64_t>(info.st_size), path);
+Mesh read_model_file(const std::string& path, std::size_t block_bytes) {
+  InputFile file(path, "model file");
+  LineReader r(file, path, block_bytes);
+  return parse_lines(r, file.size(), path);
 }
 
 }  // namespace cg

@@ -1,12 +1,12 @@
 #pragma once
 // Internal to cg_common's model readers: line splitting shared by the .3d and OBJ parsers.
-#include <cstdio>
 #include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "cg/error.hpp"
+#include "cg/input_file.hpp"
 #include "cg/mesh.hpp"
 #include "cg/text.hpp"
 
@@ -14,17 +14,23 @@ namespace cg::model_text {
 
 inline constexpr std::string_view kMagic = "#cg3d";
 inline constexpr int kFormatVersion = 1;
+// No line of a model file is longer (an OBJ polygon of 50 000 corners fits); a longer one means
+// the file is something else, and reading on would hold it all in memory.
+inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 
 // Splits text into lines, tracking the line number. Reads either text already in memory or a file
-// in blocks (so reading a model never holds its whole text: peak memory stays near the mesh's).
-// A line returned by next() stays valid until the following call.
+// in blocks of `block` bytes (so reading a model never holds its whole text: peak memory stays
+// near the mesh's). A line returned by next() stays valid until the following call.
 class LineReader {
  public:
   LineReader(std::string_view text, const std::string& name) : name_(name) {
     data_ = text.data();
     size_ = text.size();
   }
-  LineReader(std::FILE* file, const std::string& name) : name_(name), file_(file) { refill(); }
+  LineReader(InputFile& file, const std::string& name, std::size_t block)
+      : name_(name), file_(&file), block_(block > 0 ? block : 1) {
+    refill();
+  }
 
   // Next line that is not blank; false at end of text.
   bool next(std::string_view& line) {
@@ -44,8 +50,6 @@ class LineReader {
   [[noreturn]] void fail(const std::string& what) const { throw UserError(here(), what); }
 
  private:
-  static constexpr std::size_t kBlock = std::size_t{1} << 20;
-
   bool take_line(std::string_view& line) {
     for (;;) {
       const char* begin = data_ + pos_;
@@ -56,6 +60,9 @@ class LineReader {
         pos_ += length + 1;
         return true;
       }
+      if (size_ - pos_ > kMaxLineBytes)
+        throw UserError(SourcePos{name_, line_ + 1}, "a line longer than " + human_bytes(kMaxLineBytes) +
+                                                         ": not a model file");
       if (!refill()) {
         if (size_ == pos_) return false;
         line = std::string_view(data_ + pos_, size_ - pos_);  // last line, no newline
@@ -72,18 +79,18 @@ class LineReader {
     if (pos_ > 0 && rest > 0) std::memmove(buffer_.data(), buffer_.data() + pos_, rest);
     pos_ = 0;
     size_ = rest;
-    if (buffer_.size() < rest + kBlock) buffer_.resize(rest + kBlock);
-    const std::size_t got = std::fread(buffer_.data() + rest, 1, kBlock, file_);
+    if (buffer_.size() < rest + block_) buffer_.resize(rest + block_);
+    const std::size_t got = file_->read(buffer_.data() + rest, block_);
     if (std::memchr(buffer_.data() + rest, '\0', got))
       throw UserError(SourcePos{name_, 0}, "not a text model file (contains NUL bytes)");
     size_ += got;
     data_ = buffer_.data();
-    if (got == 0 && std::ferror(file_)) throw UserError(SourcePos{name_, 0}, "cannot read (is it a folder?)");
     return got > 0;
   }
 
   const std::string& name_;
-  std::FILE* file_ = nullptr;
+  InputFile* file_ = nullptr;
+  std::size_t block_ = 0;
   std::vector<char> buffer_;
   const char* data_ = nullptr;
   std::size_t size_ = 0;

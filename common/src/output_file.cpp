@@ -1,47 +1,254 @@
 #include "cg/output_file.hpp"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <charconv>
+#include <chrono>
+#include <csignal>
 #include <cstring>
+#include <mutex>
 
 #include "cg/error.hpp"
 #include "cg/float_text.hpp"
+#include "cg/input_file.hpp"
 
 namespace cg {
 
-OutputFile::OutputFile(std::string path)
-    : path_(std::move(path)), buffer_(std::size_t{1} << 20) {
-  struct stat info {};
-  if (::stat(path_.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
-    throw UserError(SourcePos{path_, 0}, "is a folder; give a file name to write");
-  temp_path_ = path_ + ".tmp-" + std::to_string(::getpid());
-  file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (!file_)
-    throw UserError(SourcePos{path_, 0}, std::string("cannot write: ") + std::strerror(errno));
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw UserError(SourcePos{path, 0}, what); }
+
+std::string reason(int error) { return std::strerror(error); }
+
+// ---- Temporaries the signal handlers remove ---------------------------------------------------
+// A fixed table of lock-free slots, so the handler touches no lock and no allocator. An entry
+// taken out of the table while a handler may be reading it is leaked, not freed (the process is
+// ending anyway).
+struct TempEntry {
+  int dir_fd;
+  char name[256];
+};
+constexpr int kSlots = 64;
+std::atomic<TempEntry*> g_slots[kSlots];
+std::atomic<bool> g_signalled{false};
+static_assert(std::atomic<TempEntry*>::is_always_lock_free);
+
+int register_temporary(int dir_fd, const std::string& name) {
+  if (name.size() >= sizeof TempEntry::name) return -1;
+  auto* entry = new TempEntry{dir_fd, {}};
+  std::memcpy(entry->name, name.c_str(), name.size() + 1);
+  for (int i = 0; i < kSlots; ++i) {
+    TempEntry* expected = nullptr;
+    if (g_slots[i].compare_exchange_strong(expected, entry)) return i;
+  }
+  delete entry;  // more than kSlots outputs open at once: this one is removed only by its owner
+  return -1;
 }
 
-OutputFile::~OutputFile() {
-  if (file_) {
-    std::fclose(file_);
-    std::remove(temp_path_.c_str());
+void unregister_temporary(int slot) {
+  if (slot < 0) return;
+  TempEntry* entry = g_slots[slot].exchange(nullptr);
+  if (!g_signalled.load()) delete entry;
+}
+
+void on_signal(int sig) {
+  remove_output_temporaries();
+  // SA_RESETHAND put the default action back; the signal stays blocked until this returns, and
+  // then ends the process the way it would have without us.
+  std::raise(sig);
+}
+
+void install_signal_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
+      struct sigaction old {};
+      if (sigaction(sig, nullptr, &old) != 0) continue;
+      if ((old.sa_flags & SA_SIGINFO) || old.sa_handler != SIG_DFL) continue;  // ignored, or not ours
+      struct sigaction action {};
+      action.sa_handler = on_signal;
+      sigemptyset(&action.sa_mask);
+      action.sa_flags = SA_RESETHAND;
+      sigaction(sig, &action, nullptr);
+    }
+  });
+}
+
+// ---- Where an output goes ---------------------------------------------------------------------
+
+struct Target {
+  std::string dir;        // the folder holding the file that is written or replaced
+  std::string name;       // its name there
+  bool exists = false;
+  struct stat info {};    // when it exists (links followed)
+};
+
+// Follows symbolic links at the end of `path` (not in its folders, which the kernel follows), so a
+// link to a file names the file it points to, even when that file does not exist yet.
+std::string follow_links(const std::string& path) {
+  std::string current = path;
+  for (int hop = 0; hop < 40; ++hop) {
+    struct stat info {};
+    if (::lstat(current.c_str(), &info) != 0 || !S_ISLNK(info.st_mode)) return current;
+    std::string target(static_cast<std::size_t>(info.st_size > 0 ? info.st_size : 255) + 1, '\0');
+    const ssize_t n = ::readlink(current.c_str(), target.data(), target.size());
+    if (n < 0 || static_cast<std::size_t>(n) >= target.size()) return current;
+    target.resize(static_cast<std::size_t>(n));
+    const auto slash = current.find_last_of('/');
+    current = target.front() == '/' || slash == std::string::npos ? target : current.substr(0, slash + 1) + target;
+  }
+  return current;  // a loop of links: opening fails with ELOOP, named in the message
+}
+
+Target locate(const std::string& path) {
+  if (path.empty()) fail(path, "the output file name is empty");
+  Target t;
+  const std::string resolved = follow_links(path);
+  const auto slash = resolved.find_last_of('/');
+  t.dir = slash == std::string::npos ? "." : slash == 0 ? "/" : resolved.substr(0, slash);
+  t.name = slash == std::string::npos ? resolved : resolved.substr(slash + 1);
+  if (t.name.empty() || t.name == "." || t.name == "..")
+    fail(path, "is a folder; give a file name to write");
+  t.exists = ::stat(resolved.c_str(), &t.info) == 0;
+  return t;
+}
+
+// Refuses what is never written; returns true when the target is written in place.
+bool check_kind(const std::string& path, const Target& t) {
+  if (!t.exists) return false;
+  const unsigned mode = t.info.st_mode;
+  if (S_ISDIR(mode)) fail(path, "is a folder; give a file name to write");
+  if (S_ISBLK(mode)) fail(path, "is a block device; the toolchain does not write over disks");
+  if (S_ISSOCK(mode)) fail(path, "is a socket; give a file name to write");
+  return S_ISCHR(mode) || S_ISFIFO(mode);
+}
+
+long name_max(int dir_fd) {
+  const long n = ::fpathconf(dir_fd, _PC_NAME_MAX);
+  return n > 0 ? n : 255;
+}
+
+// ".<start of name>.tmp-XXXXXX", cut to fit `max` bytes.
+std::string temporary_name(const std::string& name, long max, unsigned long long salt) {
+  static constexpr char kAlphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
+  constexpr std::size_t kDecoration = 1 + 5 + 6;  // "." ".tmp-" XXXXXX
+  const std::size_t room = static_cast<std::size_t>(max) > kDecoration ? static_cast<std::size_t>(max) - kDecoration : 0;
+  std::string out(1, '.');
+  out.append(name, 0, room).append(".tmp-");
+  for (int i = 0; i < 6; ++i, salt /= 36) out += kAlphabet[salt % 36];
+  return out;
+}
+
+unsigned long long next_salt() {
+  static std::atomic<unsigned long long> counter{0};
+  unsigned long long x = static_cast<unsigned long long>(
+                             std::chrono::steady_clock::now().time_since_epoch().count()) ^
+                         (static_cast<unsigned long long>(::getpid()) << 32) ^ (counter.fetch_add(1) * 0x9E3779B97F4A7C15ull);
+  x ^= x >> 33, x *= 0xff51afd7ed558ccdull, x ^= x >> 33;
+  return x;
+}
+
+}  // namespace
+
+void remove_output_temporaries() {
+  g_signalled.store(true);
+  for (auto& slot : g_slots)
+    if (const TempEntry* entry = slot.load()) ::unlinkat(entry->dir_fd, entry->name, 0);
+}
+
+void check_output_path(const std::string& path) {
+  if (!path.empty() && path.back() == '/') fail(path, "is a folder; give a file name to write");
+  const Target t = locate(path);
+  check_kind(path, t);
+  struct stat dir {};
+  if (::stat(t.dir.c_str(), &dir) != 0) fail(path, "cannot write: " + reason(errno));
+  if (!S_ISDIR(dir.st_mode)) fail(path, "cannot write: " + reason(ENOTDIR));
+}
+
+OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
+  if (!path_.empty() && path_.back() == '/') fail(path_, "is a folder; give a file name to write");
+  const Target t = locate(path_);
+  in_place_ = check_kind(path_, t);
+  if (in_place_) {
+    // Written where it is: a FIFO without a reader fails at once (ENXIO) instead of waiting.
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd_ < 0) {
+      if (errno == ENXIO && S_ISFIFO(t.info.st_mode))
+        fail(path_, "is a named pipe (FIFO) that nothing reads; start its reader first");
+      fail(path_, "cannot write: " + reason(errno));
+    }
+    const int flags = ::fcntl(fd_, F_GETFL);
+    if (flags >= 0) ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK);
+  } else {
+    dir_fd_ = ::open(t.dir.c_str(), O_PATH | O_DIRECTORY | O_CLOEXEC);
+    if (dir_fd_ < 0) fail(path_, "cannot write: " + reason(errno));
+    const long max = name_max(dir_fd_);
+    if (static_cast<long>(t.name.size()) > max) {
+      ::close(dir_fd_);
+      dir_fd_ = -1;
+      fail(path_, "cannot write: the name is " + std::to_string(t.name.size()) + " bytes long; this folder allows " +
+                      std::to_string(max));
+    }
+    install_signal_handlers();
+    final_name_ = t.name;
+    for (int attempt = 0; fd_ < 0; ++attempt) {
+      temp_name_ = temporary_name(t.name, max, next_salt());
+      fd_ = ::openat(dir_fd_, temp_name_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+      if (fd_ < 0 && (errno != EEXIST || attempt == 100)) {
+        const int error = errno;
+        ::close(dir_fd_);
+        dir_fd_ = -1;
+        fail(path_, "cannot write: " + reason(error));
+      }
+    }
+    cleanup_slot_ = register_temporary(dir_fd_, temp_name_);
+    // A replaced file keeps its permissions.
+    if (t.exists) ::fchmod(fd_, t.info.st_mode & 07777);
+  }
+  buffer_.resize(std::size_t{1} << 20);
+}
+
+OutputFile::~OutputFile() { discard(); }
+
+void OutputFile::discard() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  if (dir_fd_ >= 0) {
+    if (!temp_name_.empty()) ::unlinkat(dir_fd_, temp_name_.c_str(), 0);
+    unregister_temporary(cleanup_slot_);
+    cleanup_slot_ = -1;
+    ::close(dir_fd_);
+    dir_fd_ = -1;
+  }
+}
+
+void OutputFile::write_out(const char* data, std::size_t size) {
+  written_ += size;
+  while (size > 0 && write_errno_ == 0) {
+    const ssize_t n = ::write(fd_, data, size);
+    if (n < 0) {
+      if (errno != EINTR) write_errno_ = errno;
+      continue;
+    }
+    data += n;
+    size -= static_cast<std::size_t>(n);
   }
 }
 
 void OutputFile::flush() {
   if (used_ == 0) return;
-  if (std::fwrite(buffer_.data(), 1, used_, file_) != used_) failed_ = true;
-  written_ += used_;
+  write_out(buffer_.data(), used_);
   used_ = 0;
 }
 
 void OutputFile::put(std::string_view text) {
   if (text.size() > buffer_.size() - used_) flush();
   if (text.size() > buffer_.size()) {
-    if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) failed_ = true;
-    written_ += text.size();
+    write_out(text.data(), text.size());
     return;
   }
   std::memcpy(buffer_.data() + used_, text.data(), text.size());
@@ -60,19 +267,24 @@ void OutputFile::put_uint(std::uint64_t value) {
 }
 
 void OutputFile::commit() {
+  if (fd_ < 0) fail(path_, "write failed: the output was already closed");
   flush();
-  const bool close_failed = std::fclose(file_) != 0;
-  file_ = nullptr;
-  if (failed_ || close_failed) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temp_path_.c_str());
-    throw UserError(SourcePos{path_, 0}, "write failed: " + reason);
+  int error = write_errno_;
+  if (::close(fd_) != 0 && error == 0) error = errno;
+  fd_ = -1;
+  if (error == 0 && !in_place_ && g_signalled.load()) error = EINTR;
+  if (error != 0) {
+    discard();
+    fail(path_, "write failed: " + reason(error));
   }
-  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temp_path_.c_str());
-    throw UserError(SourcePos{path_, 0}, "cannot create: " + reason);
+  if (in_place_) return;
+  if (::renameat(dir_fd_, temp_name_.c_str(), dir_fd_, final_name_.c_str()) != 0) {
+    error = errno;
+    discard();
+    fail(path_, "cannot create: " + reason(error));
   }
+  temp_name_.clear();  // nothing left to remove
+  discard();
 }
 
 }  // namespace cg

@@ -110,7 +110,9 @@ PatchSet parse_patch(std::string_view text, const std::string& name) {
   return set;
 }
 
-PatchSet read_patch_file(const std::string& path) { return parse_patch(read_file(path), path); }
+PatchSet read_patch_file(const std::string& path) {
+  return parse_patch(read_file(path, kMaxPatchFileBytes, "patch file"), path);
+}
 
 namespace {
 

@@ -1,6 +1,7 @@
 #pragma once
 // Errors a user can cause (bad files, bad arguments). Every one carries its place so the message
-// reads `file:line: what is wrong`; line 0 means "the file as a whole".
+// reads `file:line: what is wrong`; line 0 means "the file as a whole". The file name is shown
+// through cg::shown_path (escaped, long names cut), so a place is always short and one line.
 #include <stdexcept>
 #include <string>
 
@@ -10,7 +11,7 @@ struct SourcePos {
   std::string file;
   int line = 0;
 
-  std::string str() const { return line > 0 ? file + ":" + std::to_string(line) : file; }
+  std::string str() const;
 };
 
 class UserError : public std::runtime_error {

@@ -1,5 +1,6 @@
 #pragma once
-// RGBA8 images: reading (PNG, JPEG and the rest stb_image knows) and writing PNG.
+// RGBA8 images: reading (PNG, JPEG, BMP, TGA, GIF, PSD, binary PPM/PGM, through stb_image) and
+// writing PNG.
 // Invariant: pixels.size() == width * height * 4, rows top to bottom.
 #include <cstdint>
 #include <string>
@@ -18,12 +19,17 @@ struct Image {
   }
 };
 
-// Largest width or height accepted when reading, so a corrupt header cannot ask for gigabytes.
+// Limits on reading, so that no header can ask for gigabytes: the widest or tallest image, and
+// the most pixels in all (8192 x 8192: 256 MiB decoded).
 inline constexpr int kMaxImageSide = 16384;
+inline constexpr std::uint64_t kMaxImagePixels = std::uint64_t{1} << 26;
 
-// Throws UserError naming `path` (and stb's reason) when the file cannot be read or decoded.
+// Reads a regular file (see input_file.hpp). Before decoding, the header's dimensions are checked
+// against the limits and against the bytes the file holds (a 150-byte file cannot hold
+// 16384 x 16384 pixels in any format), so such files are refused at once. Throws UserError
+// naming `path` and saying why, in words ("the file ends inside the image data (truncated)").
 Image read_image(const std::string& path);
-// Writes atomically (temporary + rename); throws UserError naming `path` on failure.
+// Writes atomically (temporary + rename; see output_file.hpp); throws UserError naming `path`.
 void write_png(const std::string& path, const Image& image);
 
 }  // namespace cg

@@ -2,6 +2,7 @@
 // Model files: the project's `.3d` (triangle list) and `.3d.indexed` (shared vertices + indices),
 // the plain legacy `.3d` that many course projects write, and Wavefront OBJ. docs/formats.md is the
 // specification. Readers tell the form by content, never by file name.
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -27,6 +28,11 @@ std::uint64_t write_model_file(const std::string& path, const Mesh& mesh, ModelF
 // Parses a model of any supported form. `name` is used in messages (`name:line: ...`).
 // Throws UserError on malformed, truncated or inconsistent content.
 Mesh parse_model(std::string_view text, const std::string& name);
-Mesh read_model_file(const std::string& path);
+// The same from a file: a regular file only (see input_file.hpp), read in blocks of
+// `block_bytes`, so memory follows the mesh, not the file (tests pass small blocks to cross block
+// boundaries). A header's counts are checked against the file's size before anything is
+// allocated, and memory for them is taken only as the lines arrive.
+inline constexpr std::size_t kModelReadBlock = std::size_t{1} << 20;
+Mesh read_model_file(const std::string& path, std::size_t block_bytes = kModelReadBlock);
 
 }  // namespace cg

@@ -1,9 +1,21 @@
 #pragma once
-// Buffered output to a file that appears only when complete: data goes to a temporary file beside
-// the target, and commit() renames it into place. Destroyed without commit(), the temporary is
-// removed, so a failed run never leaves a half-written output.
+// Buffered output to a file that appears only when complete, and never replaces what it must not.
+//  - A regular file (or a new name) is written to a temporary beside it and renamed into place by
+//    commit(); destroyed without commit(), the temporary is removed, so a failed run never leaves
+//    a half-written output and an existing file is replaced only by a whole one. A symbolic link
+//    to a regular file keeps being a link: the file it points to is the one replaced.
+//  - A character device or a named pipe (FIFO), or a link to one, is written in place: it is never
+//    replaced by a regular file, and its write errors (ENOSPC from /dev/full) are reported. A FIFO
+//    without a reader is refused rather than waited on.
+//  - A folder, a block device or a socket is refused.
+//  - The temporary is ".<start of the name>.tmp-XXXXXX" in the same folder, cut so that it fits
+//    wherever the output's name fits (a 255-byte name gets a 255-byte temporary).
+//  - SIGTERM, SIGINT and SIGHUP remove every temporary still open, then end the process as the
+//    signal would have. The handlers are installed the first time an output is opened, except
+//    for a signal the process was started ignoring (nohup) or that already has a handler; such a
+//    handler calls remove_output_temporaries() itself.
+// Safe to use from several threads at once, one OutputFile per thread.
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,7 +24,7 @@ namespace cg {
 
 class OutputFile {
  public:
-  // Throws UserError naming `path` when the temporary cannot be created.
+  // Throws UserError naming `path` when it cannot be written (see above).
   explicit OutputFile(std::string path);
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;
@@ -27,24 +39,43 @@ class OutputFile {
   void put_float(float value);
   void put_uint(std::uint64_t value);
 
-  // Flushes, closes and renames into place; throws UserError on any I/O failure.
+  // Flushes, closes and renames into place; throws UserError on any I/O failure (the first
+  // failed write's reason: "write failed: No space left on device").
   void commit();
   std::uint64_t bytes_written() const { return written_ + used_; }
   const std::string& path() const { return path_; }
+  // True when the output is a device or FIFO written in place (no temporary, no rename).
+  bool in_place() const { return in_place_; }
 
  private:
   void flush();
   void ensure(std::size_t room) {
     if (buffer_.size() - used_ < room) flush();
   }
+  void write_out(const char* data, std::size_t size);
+  void discard();
 
   std::string path_;
-  std::string temp_path_;
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
+  bool in_place_ = false;
+  int dir_fd_ = -1;          // the temporary's folder (temp-and-rename only)
+  std::string temp_name_;    // within dir_fd_
+  std::string final_name_;   // within dir_fd_: the file that commit() replaces
+  int cleanup_slot_ = -1;    // this temporary's entry for the signal handlers
   std::vector<char> buffer_;
   std::size_t used_ = 0;
   std::uint64_t written_ = 0;
-  bool failed_ = false;
+  int write_errno_ = 0;      // the first failed write's errno; later writes are skipped
 };
+
+// Refuses, before any work is done, an output name that cannot be written: an existing folder (or
+// a name ending in '/'), a block device, a socket, a folder that does not exist. Throws UserError
+// naming `path`. OutputFile checks the same when it opens; this lets a program refuse early (or
+// before it changes the name, as the generator's --indexed does).
+void check_output_path(const std::string& path);
+
+// Removes the temporaries of every OutputFile still open. Async-signal-safe: for a program's own
+// signal handlers (see above). An OutputFile whose temporary was removed fails its commit().
+void remove_output_temporaries();
 
 }  // namespace cg

@@ -26,6 +26,8 @@ struct PatchSet {
 // Throws UserError `name:line: ...` on an empty file, a non-number, a wrong count, too few
 // indices or points, or an index out of range.
 PatchSet parse_patch(std::string_view text, const std::string& name);
+// The same from a regular file of at most kMaxPatchFileBytes (the teapot takes 5 KiB).
+inline constexpr std::uint64_t kMaxPatchFileBytes = std::uint64_t{64} << 20;
 PatchSet read_patch_file(const std::string& path);
 
 // Tessellates every patch into a (level+1) x (level+1) grid of vertices (shared within the
