@@ -1,7 +1,9 @@
 #include "commands.hpp"
 
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <optional>
 
 #include "cg/error.hpp"
 #include "cg/patch.hpp"
@@ -16,26 +18,48 @@ namespace {
 // anyway, and the arithmetic below stays far from overflow.
 constexpr long long kMaxCount = 1'000'000;
 
-float positive_size(const std::string& name, const std::string& value) {
-  auto v = parse_float(value);
-  if (!v || *v <= 0.0f || *v > 1e30f)
-    throw ArgumentError(name + " must be a finite number > 0, got " + quoted(value));
+// Sizes (lengths and radii) a primitive accepts: at least the smallest normal float, so that
+// halves and fractions of a size keep their precision and every normal can be computed, and at
+// most kMaxSize, so that positions and their sums stay far from float overflow.
+constexpr float kMinSize = std::numeric_limits<float>::min();  // about 1.2e-38
+constexpr float kMaxSize = 1e30f;
+
+// True when `text` writes a number other than zero (its mantissa has a digit 1-9).
+bool nonzero_text(const std::string& text) {
+  for (char c : text) {
+    if (c == 'e' || c == 'E') break;
+    if (c >= '1' && c <= '9') return true;
+  }
+  return false;
+}
+
+float size_value(const std::string& name, const std::string& value, bool zero_allowed) {
+  const char* shape = zero_allowed ? " must be a finite number >= 0, got " : " must be a finite number > 0, got ";
+  const std::optional<float> v = parse_float(value);
+  if (!v && why_not_number(value, NumberType::kFloat).starts_with("out of range"))
+    throw ArgumentError(name + " must be at most 1e30, got " + quoted(value));
+  if (!v || *v < 0.0f) throw ArgumentError(name + shape + quoted(value));
+  if (*v > kMaxSize) throw ArgumentError(name + " must be at most 1e30, got " + quoted(value));
+  if (*v < kMinSize && (*v != 0.0f || nonzero_text(value)))
+    throw ArgumentError(name + " must be at least 1.2e-38 (the smallest normal float; smaller sizes lose their "
+                               "precision), got " + quoted(value));
+  if (*v == 0.0f && !zero_allowed) throw ArgumentError(name + shape + quoted(value));
   return *v;
 }
 
-float size_at_least_zero(const std::string& name, const std::string& value) {
-  auto v = parse_float(value);
-  if (!v || *v < 0.0f || *v > 1e30f)
-    throw ArgumentError(name + " must be a finite number >= 0, got " + quoted(value));
-  return *v;
-}
+float positive_size(const std::string& name, const std::string& value) { return size_value(name, value, false); }
+
+float size_at_least_zero(const std::string& name, const std::string& value) { return size_value(name, value, true); }
 
 int count(const std::string& name, const std::string& value, int minimum) {
   auto v = parse_int(value);
-  if (!v || *v < minimum)
+  if (!v && !why_not_number(value, NumberType::kInteger).starts_with("out of range"))
     throw ArgumentError(name + " must be an integer >= " + std::to_string(minimum) + ", got " +
                         quoted(value));
-  if (*v > kMaxCount)
+  if (v && *v < minimum)
+    throw ArgumentError(name + " must be an integer >= " + std::to_string(minimum) + ", got " +
+                        quoted(value));
+  if (!v || *v > kMaxCount)
     throw ArgumentError(name + " must be at most " + std::to_string(kMaxCount) + ", got " + quoted(value));
   return static_cast<int>(*v);
 }

@@ -9,6 +9,8 @@
 
 #include "cg/error.hpp"
 #include "cg/model_io.hpp"
+#include "cg/output_file.hpp"
+#include "cg/text.hpp"
 #include "cg/version.hpp"
 #include "commands.hpp"
 
@@ -44,17 +46,9 @@ void print_usage(std::FILE* to) {
 }
 
 int usage_error(const std::string& message) {
-  std::fprintf(stderr, "generator: %s\n", message.c_str());
+  std::fprintf(stderr, "generator: %s\n", cg::message_line(message).c_str());
   print_usage(stderr);
   return 2;
-}
-
-std::string human_bytes(double bytes) {
-  char buf[32];
-  if (bytes >= 1 << 20) std::snprintf(buf, sizeof buf, "%.1f MiB", bytes / (1 << 20));
-  else if (bytes >= 1 << 10) std::snprintf(buf, sizeof buf, "%.1f KiB", bytes / (1 << 10));
-  else std::snprintf(buf, sizeof buf, "%.0f bytes", bytes);
-  return buf;
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -77,12 +71,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (a == "--indexed") indexed = true;
-    else if (a.size() > 1 && a[0] == '-' && a[1] == '-') return usage_error("unknown option " + a);
+    else if (a.size() > 1 && a[0] == '-' && a[1] == '-') return usage_error("unknown option " + cg::shown_name(a));
     else words.push_back(a);
   }
   if (words.empty()) return usage_error("missing primitive");
   const Command* command = cg::generator::find_command(words[0]);
-  if (!command) return usage_error("unknown primitive \"" + words[0] + "\"");
+  if (!command) return usage_error("unknown primitive " + cg::quoted(words[0]));
   const std::size_t want = command->args.size() + 1;
   if (words.size() - 1 != want) {
     std::string shape = command->names[0];
@@ -96,6 +90,9 @@ int main(int argc, char** argv) {
 
   try {
     const cg::generator::Plan plan = command->plan(values);
+    // The name as given must be writable before ".indexed" is added to it ("." is a folder, not
+    // a file to be called "..indexed"); checked before the work, not after.
+    cg::check_output_path(out);
     const cg::ModelFormat format = cg::format_for_path(out, indexed || plan.always_indexed);
     if (format == cg::ModelFormat::kIndexed && !ends_with(out, ".indexed")) out += ".indexed";
 
@@ -105,30 +102,30 @@ int main(int argc, char** argv) {
                                 : static_cast<double>(plan.vertices) * vertex_bytes +
                                       static_cast<double>(plan.triangles) * index_bytes;
     if (estimate > kMaxOutputBytes || plan.vertices > 0xffffffffull)
-      return usage_error("this would write about " + human_bytes(estimate) + " (" +
+      return usage_error("this would write about " + cg::human_bytes(static_cast<std::uint64_t>(estimate)) + " (" +
                          std::to_string(plan.triangles) + " triangles); the limit is 4 GiB");
 
     const bool show_progress = ::isatty(2) && plan.triangles > 1'000'000;
     if (show_progress) std::fprintf(stderr, "generator: building %llu triangles...\n",
                                     static_cast<unsigned long long>(plan.triangles));
     const cg::Mesh mesh = plan.build();
-    if (show_progress) std::fprintf(stderr, "generator: writing %s...\n", out.c_str());
+    if (show_progress) std::fprintf(stderr, "generator: writing %s...\n", cg::shown_path(out).c_str());
     const std::uint64_t bytes = cg::write_model_file(out, mesh, format);
     const std::uint64_t vertices = format == cg::ModelFormat::kTriangles && mesh.indexed()
                                        ? mesh.indices.size()
                                        : mesh.vertices.size();
-    std::printf("wrote %s: %llu vertices, %llu triangles (%s, %s)\n", out.c_str(),
+    std::printf("wrote %s: %llu vertices, %llu triangles (%s, %s)\n", cg::shown_path(out).c_str(),
                 static_cast<unsigned long long>(vertices),
                 static_cast<unsigned long long>(mesh.triangle_count()),
                 format == cg::ModelFormat::kObj       ? "OBJ"
                 : format == cg::ModelFormat::kIndexed ? "indexed"
                                                       : "triangle list",
-                human_bytes(static_cast<double>(bytes)).c_str());
+                cg::human_bytes(bytes).c_str());
     return 0;
   } catch (const ArgumentError& e) {
     return usage_error(e.what());
   } catch (const cg::UserError& e) {
-    std::fprintf(stderr, "generator: %s\n", e.what());
+    std::fprintf(stderr, "generator: %s\n", cg::message_line(e.what()).c_str());
     return 1;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "generator: out of memory\n");

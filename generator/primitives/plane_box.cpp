@@ -5,16 +5,20 @@ namespace cg::primitives {
 
 namespace {
 
-// One flat face: `origin` is its bottom-left corner seen from the front, `right` and `up` its
-// edges; the front is cross(right, up), which is where the normal points.
-void add_face(Mesh& mesh, glm::vec3 origin, glm::vec3 right, glm::vec3 up, int divisions) {
-  const glm::vec3 normal = glm::normalize(glm::cross(right, up));
+// One flat face of side `length`: `origin` is its bottom-left corner seen from the front, `right`
+// and `up` the unit directions of its edges; the front is cross(right, up), which is where the
+// normal points. (The normal comes from the unit directions, never from the scaled edges, whose
+// cross product underflows or overflows for tiny or huge sizes.)
+void add_face(Mesh& mesh, glm::vec3 origin, glm::vec3 right, glm::vec3 up, float length, int divisions) {
+  const glm::vec3 normal = glm::cross(right, up);
   const float n = static_cast<float>(divisions);
   add_grid(mesh, divisions, divisions, Collapse::kNone, [&](int i, int j) {
     const float u = static_cast<float>(i) / n, v = static_cast<float>(j) / n;
-    return Vertex{origin + u * right + v * up, normal, {u, v}};
+    return Vertex{origin + (u * length) * right + (v * length) * up, normal, {u, v}};
   });
 }
+
+constexpr glm::vec3 kX{1, 0, 0}, kY{0, 1, 0}, kZ{0, 0, 1};
 
 }  // namespace
 
@@ -23,7 +27,7 @@ Mesh plane(float length, int divisions) {
   const std::size_t n = static_cast<std::size_t>(divisions);
   reserve(mesh, (n + 1) * (n + 1), 2 * n * n);
   const float h = length / 2;
-  add_face(mesh, {-h, 0, h}, {length, 0, 0}, {0, 0, -length}, divisions);
+  add_face(mesh, {-h, 0, h}, kX, -kZ, length, divisions);
   return mesh;
 }
 
@@ -31,13 +35,13 @@ Mesh box(float length, int divisions) {
   Mesh mesh;
   const std::size_t n = static_cast<std::size_t>(divisions);
   reserve(mesh, 6 * (n + 1) * (n + 1), 12 * n * n);
-  const float h = length / 2, l = length;
-  add_face(mesh, {-h, -h, h}, {l, 0, 0}, {0, l, 0}, divisions);     // +Z
-  add_face(mesh, {h, -h, -h}, {-l, 0, 0}, {0, l, 0}, divisions);    // -Z
-  add_face(mesh, {h, -h, h}, {0, 0, -l}, {0, l, 0}, divisions);     // +X
-  add_face(mesh, {-h, -h, -h}, {0, 0, l}, {0, l, 0}, divisions);    // -X
-  add_face(mesh, {-h, h, h}, {l, 0, 0}, {0, 0, -l}, divisions);     // +Y
-  add_face(mesh, {-h, -h, -h}, {l, 0, 0}, {0, 0, l}, divisions);    // -Y
+  const float h = length / 2;
+  add_face(mesh, {-h, -h, h}, kX, kY, length, divisions);     // +Z
+  add_face(mesh, {h, -h, -h}, -kX, kY, length, divisions);    // -Z
+  add_face(mesh, {h, -h, h}, -kZ, kY, length, divisions);     // +X
+  add_face(mesh, {-h, -h, -h}, kZ, kY, length, divisions);    // -X
+  add_face(mesh, {-h, h, h}, kX, -kZ, length, divisions);     // +Y
+  add_face(mesh, {-h, -h, -h}, kX, kZ, length, divisions);    // -Y
   return mesh;
 }
 

@@ -40,9 +40,15 @@ void add_disc(Mesh& mesh, float radius, float y, bool facing_up, int slices) {
 }
 
 // The lateral surface of a cone frustum from (radius0 at y0) to (radius1 at y1); radius1 == 0
-// makes an apex, whose collapsed row takes the normal of each cell's middle.
-void add_side(Mesh& mesh, float radius0, float y0, float radius1, float y1, int slices, int stacks) {
-  const float slope = (radius0 - radius1) / (y1 - y0);  // outward normal ~ (dir, slope) normalised
+// makes an apex, whose collapsed row takes the normal of each cell's middle. The outward normal
+// is (radial * direction, vertical), with (radial, vertical) the unit normal of the side's
+// profile: for a height h and a radius shrinking by dr it is (h, dr) / |(h, dr)|, computed in
+// double so that no size between the generator's limits underflows or overflows it.
+void add_side(Mesh& mesh, float radius0, float y0, float radius1, float y1, double height, int slices,
+              int stacks) {
+  const double shrink = static_cast<double>(radius0) - static_cast<double>(radius1);
+  const double profile = std::hypot(height, shrink);
+  const float radial = static_cast<float>(height / profile), vertical = static_cast<float>(shrink / profile);
   const bool apex = radius1 == 0.0f;
   add_grid(mesh, slices, stacks, apex ? Collapse::kTopRow : Collapse::kNone, [&](int i, int j) {
     const float v = frac(j, stacks);
@@ -57,7 +63,7 @@ void add_side(Mesh& mesh, float radius0, float y0, float radius1, float y1, int 
       nd = {static_cast<float>(std::sin(a)), 0.0f, static_cast<float>(std::cos(a))};
       u = static_cast<float>(middle / slices);
     }
-    const glm::vec3 normal = glm::normalize(glm::vec3(nd.x, slope, nd.z));
+    const glm::vec3 normal(radial * nd.x, vertical, radial * nd.z);
     return Vertex{r * d + glm::vec3(0.0f, y, 0.0f), normal, {u, v}};
   });
 }
@@ -90,7 +96,7 @@ Mesh cone(float radius, float height, int slices, int stacks) {
   const std::size_t s = static_cast<std::size_t>(slices), t = static_cast<std::size_t>(stacks);
   reserve(mesh, (s + 2) + (s + 1) * (t + 1), 2 * s * t);
   add_disc(mesh, radius, 0.0f, false, slices);
-  add_side(mesh, radius, 0.0f, 0.0f, height, slices, stacks);
+  add_side(mesh, radius, 0.0f, 0.0f, height, height, slices, stacks);
   return mesh;
 }
 
@@ -100,7 +106,7 @@ Mesh cylinder(float radius, float height, int slices, int stacks) {
   reserve(mesh, 2 * (s + 2) + (s + 1) * (t + 1), 2 * s + 2 * s * t);
   const float h = height / 2;
   add_disc(mesh, radius, -h, false, slices);
-  add_side(mesh, radius, -h, radius, h, slices, stacks);
+  add_side(mesh, radius, -h, radius, h, height, slices, stacks);
   add_disc(mesh, radius, h, true, slices);
   return mesh;
 }
