@@ -4,6 +4,7 @@ add_library(cg_engine_core STATIC
   scene/loader.cpp
   scene/xml_repair.cpp
   scene/xml_document.cpp
+  scene/xml_limits.cpp
   scene/load_context.cpp
   scene/attributes.cpp
   scene/asset_resolver.cpp
@@ -17,6 +18,7 @@ add_library(cg_engine_core STATIC
   view/fly_camera.cpp
   view/viewer.cpp
   view/input_script.cpp
+  output/output_names.cpp
 )
 target_include_directories(cg_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2)

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cg/text.hpp"
+#include "output/output_names.hpp"
 #include "platform/headless_context.hpp"
 
 namespace cg::engine {
@@ -58,7 +59,7 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
     else if (a == "--no-textures") o.render.textures = false;
     else if (a == "--no-cull") o.render.cull_back_faces = false;
     else if (a == "--script") o.script = value();
-    else if (a.size() > 1 && a[0] == '-') throw ArgumentError("unknown option " + a);
+    else if (a.size() > 1 && a[0] == '-') throw ArgumentError("unknown option " + shown_name(a));
     else if (o.scene_file.empty()) o.scene_file = a;
     else throw ArgumentError("only one scene file, got " + quoted(o.scene_file) + " and " + quoted(a));
   }
@@ -66,6 +67,10 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
   if (o.scene_file.empty()) throw ArgumentError("missing scene file");
   if (o.headless && o.output.empty()) throw ArgumentError("--headless needs --output FILE.png");
   if (!o.headless && !o.output.empty()) throw ArgumentError("--output is for --headless");
+  if (o.headless) {
+    const std::string problem = output_name_problem(o.output);
+    if (!problem.empty()) throw ArgumentError("--output " + shown_path(o.output) + " " + problem);
+  }
   if (!o.headless && (wants_frames || wants_fps))
     throw ArgumentError("--frames and --fps are for --headless");
   return o;

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cg/error.hpp"
+#include "cg/text.hpp"
 #include "platform/headless_renderer.hpp"
 
 namespace cg::engine {
@@ -16,13 +17,13 @@ int run_headless(const scene::Scene& scene, const EngineOptions& options) {
                         " is larger than headless rendering allows (" +
                         std::to_string(platform::kMaxHeadlessSide) + " a side); pass --size WxH");
   platform::HeadlessRenderer renderer(scene, width, height);
-  for (const std::string& w : renderer.renderer().warnings()) std::fprintf(stderr, "%s\n", w.c_str());
+  for (const std::string& w : renderer.renderer().warnings()) std::fprintf(stderr, "%s\n", message_line(w).c_str());
   for (int k = 0; k < options.frames; ++k) {
     const double t = options.time + k / options.fps;
     const std::string path = frame_path(options.output, k, options.frames);
     write_png(path, renderer.render(t, options.render));
     if (options.frames <= 3 || k == 0 || k == options.frames - 1)
-      std::printf("wrote %s (%dx%d, t=%g s)\n", path.c_str(), width, height, t);
+      std::printf("wrote %s (%dx%d, t=%g s)\n", shown_path(path).c_str(), width, height, t);
   }
   if (options.frames > 3) std::printf("wrote %d frames\n", options.frames);
   return 0;

@@ -7,11 +7,37 @@
 #include <vector>
 
 #include "cg/error.hpp"
+#include "cg/output_file.hpp"
+#include "cg/text.hpp"
 #include "cg/version.hpp"
 #include "cli_options.hpp"
 #include "headless_main.hpp"
+#include "output/output_names.hpp"
 #include "platform/display_check.hpp"
 #include "scene/scene.hpp"
+
+namespace {
+
+using cg::engine::ArgumentError;
+using cg::engine::EngineOptions;
+
+void print_error(const std::string& message) { std::fprintf(stderr, "engine: %s\n", cg::message_line(message).c_str()); }
+
+// Before any frame is drawn: no frame may overwrite a file this run reads (ArgumentError), and
+// each must be writable (UserError).
+void check_outputs(const cg::scene::Scene& scene, const EngineOptions& options) {
+  const cg::engine::RunInputs inputs(scene, options.script);
+  for (int k = 0; k < options.frames; ++k) {
+    const std::string path = cg::engine::frame_path(options.output, k, options.frames);
+    const std::string input = inputs.input_named(path);
+    if (!input.empty())
+      throw ArgumentError("--output " + cg::shown_path(path) + " is " + input + " of this run; an output never "
+                          "overwrites an input");
+    cg::check_output_path(path);
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace cg::engine;
@@ -22,7 +48,8 @@ int main(int argc, char** argv) {
   try {
     options = parse_engine_options(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const ArgumentError& e) {
-    std::fprintf(stderr, "engine: %s\n%s", e.what(), engine_usage().c_str());
+    print_error(e.what());
+    std::fputs(engine_usage().c_str(), stderr);
     return 2;
   }
   if (options.help) {
@@ -35,7 +62,8 @@ int main(int argc, char** argv) {
   }
   try {
     cg::scene::Scene scene = cg::scene::load_scene(options.scene_file);
-    for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", cg::message_line(w).c_str());
+    if (options.headless) check_outputs(scene, options);
     if (!options.headless && !cg::platform::display_available()) {
       std::fprintf(stderr,
                    "engine: no display to open a window on (DISPLAY=%s); use --headless --output "
@@ -44,14 +72,18 @@ int main(int argc, char** argv) {
       return 1;
     }
     return options.headless ? run_headless(scene, options) : run_window(scene, options, argc, argv);
+  } catch (const ArgumentError& e) {
+    print_error(e.what());
+    std::fputs(engine_usage().c_str(), stderr);
+    return 2;
   } catch (const cg::UserError& e) {
-    std::fprintf(stderr, "engine: %s\n", e.what());
+    print_error(e.what());
     return 1;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "engine: out of memory\n");
+    print_error("out of memory");
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "engine: %s\n", e.what());
+    print_error(e.what());
     return 1;
   }
 }

@@ -15,6 +15,7 @@
 #include "cg/image.hpp"
 #include "cg/text.hpp"
 #include "headless_main.hpp"
+#include "output/output_names.hpp"
 #include "platform/dri_pin.hpp"
 #include "render/readback.hpp"
 #include "render/renderer.hpp"
@@ -37,6 +38,8 @@ struct WindowState {
   std::vector<view::ScriptStep> script;
   std::size_t next_step = 0;
   bool scripted = false;
+  std::string script_file;
+  std::unique_ptr<RunInputs> inputs;  // never overwritten by a screenshot
   int last_ms = 0;
   int fps_frames = 0;
   int fps_since_ms = 0;
@@ -48,12 +51,23 @@ struct WindowState {
 
 WindowState* g = nullptr;
 
-void save_screenshot(const std::string& path) {
+// `line` is the script line asking for it (0 for the p key).
+void save_screenshot(const std::string& path, int line) {
   try {
+    const std::string input = g->inputs->input_named(path);
+    if (!input.empty()) {
+      const std::string what = "screenshot " + shown_path(path) + " is " + input + " of this run; an output never "
+                               "overwrites an input";
+      if (line > 0) throw UserError(SourcePos{g->script_file, line}, what);
+      throw UserError(what);
+    }
     write_png(path, render::read_framebuffer(g->viewer->width(), g->viewer->height()));
-    std::printf("wrote %s (t=%g s)\n", path.c_str(), g->viewer->clock().time());
+    std::printf("wrote %s (t=%g s)\n", shown_path(path).c_str(), g->viewer->clock().time());
   } catch (const UserError& e) {
-    std::fprintf(stderr, "engine: %s\n", e.what());
+    std::fprintf(stderr, "engine: %s\n", message_line(e.what()).c_str());
+    if (g->scripted) g->exit_status = 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "engine: out of memory for a %dx%d screenshot\n", g->viewer->width(), g->viewer->height());
     if (g->scripted) g->exit_status = 1;
   }
 }
@@ -65,15 +79,15 @@ void close_window() {
   glutLeaveMainLoop();
 }
 
-// Runs script steps up to the next one that needs a drawn frame; returns a screenshot path to
+// Runs script steps up to the next one that needs a drawn frame; returns the screenshot step to
 // take after this frame is drawn, if any.
-std::optional<std::string> run_script() {
+std::optional<view::ScriptStep> run_script() {
   while (g->next_step < g->script.size()) {
     const view::ScriptStep& s = g->script[g->next_step++];
     switch (s.kind) {
       case view::ScriptStep::Kind::kEvent: g->viewer->handle(s.event); break;
       case view::ScriptStep::Kind::kAdvance: g->viewer->update(s.seconds); return std::nullopt;
-      case view::ScriptStep::Kind::kScreenshot: return s.path;
+      case view::ScriptStep::Kind::kScreenshot: return s;
       case view::ScriptStep::Kind::kQuit: close_window(); return std::nullopt;
     }
   }
@@ -95,7 +109,7 @@ void update_title(int now_ms) {
 
 void display() {
   if (g->closing) return;
-  std::optional<std::string> screenshot;
+  std::optional<view::ScriptStep> screenshot;
   const int now = glutGet(GLUT_ELAPSED_TIME);
   if (g->scripted) screenshot = run_script();
   else g->viewer->update((now - g->last_ms) / 1000.0);
@@ -105,11 +119,11 @@ void display() {
   view::Viewer& v = *g->viewer;
   g->animator->evaluate(v.clock().time(), g->frame);
   g->renderer->draw(g->frame, render::view_from_camera(v.camera(), v.width(), v.height()), v.options());
-  if (screenshot) save_screenshot(*screenshot);
+  if (screenshot) save_screenshot(screenshot->path, screenshot->line);
   if (v.take_screenshot_request()) {
     char name[64];
     std::snprintf(name, sizeof name, "screenshot-%03d.png", g->screenshot_count++);
-    save_screenshot(name);
+    save_screenshot(name, 0);
   }
   if (v.take_help_request()) std::fputs(view::key_bindings_text().c_str(), stdout);
   const std::string message = v.take_message();
@@ -172,9 +186,12 @@ int run_window(scene::Scene& scene, const EngineOptions& options, int argc, char
   g = &state;
   state.scene = &scene;
   if (!options.script.empty()) {
-    state.script = view::parse_input_script(read_file(options.script), options.script);
+    state.script = view::parse_input_script(read_file(options.script, view::kMaxScriptFileBytes, "input script"),
+                                            options.script);
     state.scripted = true;
+    state.script_file = options.script;
   }
+  state.inputs = std::make_unique<RunInputs>(scene, options.script);
   const int width = options.width > 0 ? options.width : scene.window.width;
   const int height = options.height > 0 ? options.height : scene.window.height;
   const render::RenderOptions render_options = view::initial_window_options(options.render);
@@ -197,7 +214,7 @@ int run_window(scene::Scene& scene, const EngineOptions& options, int argc, char
   state.viewer = std::make_unique<view::Viewer>(scene.camera, render_options, options.time, width, height);
   state.renderer = std::make_unique<render::Renderer>(scene);
   state.animator = std::make_unique<anim::Animator>(scene);
-  for (const std::string& w : state.renderer->warnings()) std::fprintf(stderr, "%s\n", w.c_str());
+  for (const std::string& w : state.renderer->warnings()) std::fprintf(stderr, "%s\n", message_line(w).c_str());
   if (!state.scripted) std::fputs(view::key_bindings_text().c_str(), stdout);
   std::fflush(stdout);
   install_callbacks();

@@ -1,9 +1,13 @@
 #include "scene/asset_resolver.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <climits>
 #include <filesystem>
 
 #include "cg/image.hpp"
+#include "cg/input_file.hpp"
 #include "cg/model_io.hpp"
 #include "cg/text.hpp"
 
@@ -46,17 +50,29 @@ std::vector<std::string> AssetResolver::candidates(const std::string& name, bool
 }
 
 AssetResolver::Found AssetResolver::find(const std::string& name, bool model, const SourcePos& where) const {
+  const char* kind = model ? "model" : "texture";
+  // Longer than any path the system opens: say so, rather than list places that cannot exist.
+  if (name.size() > PATH_MAX)
+    throw UserError(where, std::string(kind) + " file name " + cg::quoted(name) + " is " + grouped(name.size()) +
+                               " bytes long; a path holds at most " + std::to_string(PATH_MAX));
   const std::vector<std::string> places = candidates(name, model);
+  std::string not_regular;  // the first place that exists but is not a regular file, in words
   for (const std::string& place : places) {
+    struct stat info {};
+    if (::stat(place.c_str(), &info) != 0) continue;
+    if (!S_ISREG(info.st_mode)) {
+      if (not_regular.empty()) not_regular = cg::shown_path(place) + " is " + non_regular_kind(info.st_mode);
+      continue;
+    }
     std::error_code ec;
-    if (!fs::is_regular_file(place, ec)) continue;
     fs::path canonical = fs::canonical(place, ec);
     return Found{place, ec ? place : canonical.string()};
   }
+  if (!not_regular.empty())
+    throw UserError(where, std::string(kind) + " file " + cg::quoted(name) + ": " + not_regular + ", not a file");
   std::string list;
-  for (const std::string& place : places) list += (list.empty() ? "" : ", ") + place;
-  throw UserError(where, std::string(model ? "model" : "texture") + " file " + cg::quoted(name) +
-                             " not found; looked for " + list);
+  for (const std::string& place : places) list += (list.empty() ? "" : ", ") + cg::shown_path(place);
+  throw UserError(where, std::string(kind) + " file " + cg::quoted(name) + " not found; looked for " + list);
 }
 
 template <typename Asset, typename Read>

@@ -1,24 +1,8 @@
 #include "scene/attributes.hpp"
 
-#include <cmath>
-#include <cstdlib>
-
 #include "cg/text.hpp"
 
 namespace cg::scene {
-
-namespace {
-
-// For the message only: a value that reads as a number but not a finite one (nan, inf, 1e999).
-bool looks_non_finite(std::string_view v) {
-  const std::string s(trim(v));
-  if (s.empty()) return false;
-  char* end = nullptr;
-  const double d = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && !std::isfinite(d);
-}
-
-}  // namespace
 
 Attributes::Attributes(const tinyxml2::XMLElement& element, const LoadContext& ctx)
     : element_(element), ctx_(ctx) {
@@ -35,8 +19,8 @@ int Attributes::find(Names names) {
     if (first < 0) {
       first = static_cast<int>(i);
     } else if (!used_[i]) {
-      ctx_.warn(attrs_[i]->GetLineNum(), "attribute " + std::string(attrs_[i]->Name()) + " on " +
-                                             tag(element_) + " repeats " + attrs_[first]->Name() +
+      ctx_.warn(attrs_[i]->GetLineNum(), "attribute " + shown_name(attrs_[i]->Name()) + " on " +
+                                             tag(element_) + " repeats " + shown_name(attrs_[first]->Name()) +
                                              "; the first is used");
     }
     used_[i] = true;
@@ -46,7 +30,7 @@ int Attributes::find(Names names) {
 
 void Attributes::fail_value(int index, std::string_view why) const {
   const tinyxml2::XMLAttribute* a = attrs_[static_cast<std::size_t>(index)];
-  ctx_.fail(a->GetLineNum(), "attribute " + std::string(a->Name()) + " of " + tag(element_) + " is " +
+  ctx_.fail(a->GetLineNum(), "attribute " + shown_name(a->Name()) + " of " + tag(element_) + " is " +
                                  cg::quoted(a->Value()) + ", " + std::string(why));
 }
 
@@ -67,11 +51,9 @@ std::string Attributes::required_text(Names names) {
 std::optional<float> Attributes::optional_number(Names names) {
   const int i = find(names);
   if (i < 0) return std::nullopt;
-  const std::string_view v = attrs_[static_cast<std::size_t>(i)]->Value();
-  if (const std::optional<float> f = parse_float(trim(v))) return f;
-  if (looks_non_finite(v)) fail_value(i, "not a finite number");
-  // A number a double holds but a float does not (1e39): say so, not "not a number".
-  fail_value(i, parse_double(trim(v)) ? "out of range (a float holds up to about 3.4e38)" : "not a number");
+  const std::string_view v = trim(attrs_[static_cast<std::size_t>(i)]->Value());
+  if (const std::optional<float> f = parse_float(v)) return f;
+  fail_value(i, why_not_number(v, NumberType::kFloat));
 }
 
 float Attributes::number(Names names) {
@@ -96,9 +78,9 @@ glm::vec3 Attributes::vector(Names x, Names y, Names z, glm::vec3 fallback) {
 std::optional<double> Attributes::optional_seconds(Names names) {
   const int i = find(names);
   if (i < 0) return std::nullopt;
-  const std::string_view v = attrs_[static_cast<std::size_t>(i)]->Value();
-  const std::optional<double> d = parse_double(trim(v));
-  if (!d) fail_value(i, looks_non_finite(v) ? "not a finite number" : "not a number");
+  const std::string_view v = trim(attrs_[static_cast<std::size_t>(i)]->Value());
+  const std::optional<double> d = parse_double(v);
+  if (!d) fail_value(i, why_not_number(v, NumberType::kDouble));
   if (*d <= 0.0) fail_value(i, "but a time must be more than zero seconds");
   return d;
 }
@@ -106,8 +88,12 @@ std::optional<double> Attributes::optional_seconds(Names names) {
 int Attributes::positive_int(Names names, int max) {
   const int i = find(names);
   if (i < 0) ctx_.fail(element_, tag(element_) + " needs attribute " + std::string(*names.begin()));
-  const std::optional<long long> n = parse_int(trim(attrs_[static_cast<std::size_t>(i)]->Value()));
-  if (!n) fail_value(i, "not a whole number");
+  const std::string_view v = trim(attrs_[static_cast<std::size_t>(i)]->Value());
+  const std::optional<long long> n = parse_int(v);
+  if (!n) {
+    const std::string why = why_not_number(v, NumberType::kInteger);
+    fail_value(i, why.starts_with("out of range") ? "outside 1.." + std::to_string(max) : why);
+  }
   if (*n <= 0 || *n > max) fail_value(i, "outside 1.." + std::to_string(max));
   return static_cast<int>(*n);
 }
@@ -125,7 +111,7 @@ void Attributes::warn_unknown() const {
   for (std::size_t i = 0; i < attrs_.size(); ++i)
     if (!used_[i])
       ctx_.warn(attrs_[i]->GetLineNum(),
-                "unknown attribute " + std::string(attrs_[i]->Name()) + " on " + tag(element_) + " ignored");
+                "unknown attribute " + shown_name(attrs_[i]->Name()) + " on " + tag(element_) + " ignored");
 }
 
 }  // namespace cg::scene

@@ -7,7 +7,18 @@
 namespace cg::scene {
 
 void LoadContext::warn(int line, const std::string& what) const {
-  if (warnings) warnings->push_back(at(line).str() + ": warning: " + what);
+  if (!warnings) return;
+  if (warnings->size() >= kMaxWarnings) {
+    ++warnings_dropped;
+    return;
+  }
+  warnings->push_back(at(line).str() + ": warning: " + what);
+}
+
+void LoadContext::finish_warnings() const {
+  if (warnings && warnings_dropped > 0)
+    warnings->push_back(at(0).str() + ": warning: \u2026 and " + grouped(warnings_dropped) + " more warning" +
+                        (warnings_dropped == 1 ? "" : "s"));
 }
 
 void LoadContext::fail(int line, const std::string& what) const { throw UserError(at(line), what); }
@@ -20,7 +31,7 @@ bool is(const tinyxml2::XMLElement& e, std::string_view name) { return iequals(e
 
 std::string tag(const tinyxml2::XMLElement& e) {
   std::string out(1, '<');
-  out.append(e.Name()).push_back('>');
+  out.append(shown_name(e.Name())).push_back('>');
   return out;
 }
 

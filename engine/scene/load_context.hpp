@@ -12,15 +12,22 @@
 
 namespace cg::scene {
 
+// Warnings kept per load; the rest are counted, and one line says how many (a file with 100 000
+// unknown attributes gives ten warnings and "... and 99 990 more").
+inline constexpr std::size_t kMaxWarnings = 10;
+
 struct LoadContext {
   std::string file;
   Dialect dialect = Dialect::kWorld;
   std::vector<std::string>* warnings = nullptr;
+  mutable std::size_t warnings_dropped = 0;  // past kMaxWarnings
 
   SourcePos at(int line) const { return SourcePos{file, line}; }
   SourcePos at(const tinyxml2::XMLElement& e) const { return at(e.GetLineNum()); }
-  // Appends "file:line: warning: what".
+  // Appends "file:line: warning: what" (the first kMaxWarnings; later ones are counted).
   void warn(int line, const std::string& what) const;
+  // Appends "file: warning: ... and N more warnings" when warnings were dropped.
+  void finish_warnings() const;
   // Throws UserError "file:line: what".
   [[noreturn]] void fail(int line, const std::string& what) const;
   [[noreturn]] void fail(const tinyxml2::XMLElement& e, const std::string& what) const {
@@ -32,7 +39,7 @@ struct LoadContext {
 
 // True when the element's name is `name`, without regard to case.
 bool is(const tinyxml2::XMLElement& e, std::string_view name);
-// "<name>" as written in the file, for messages.
+// "<name>" as written in the file, for messages (escaped and shortened: see cg::shown_name).
 std::string tag(const tinyxml2::XMLElement& e);
 // A number as a message shows it: "60", "0.5", "1e+06".
 std::string number_text(double v);

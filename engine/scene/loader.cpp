@@ -9,6 +9,7 @@
 #include "scene/load_context.hpp"
 #include "scene/scene.hpp"
 #include "scene/xml_document.hpp"
+#include "scene/xml_limits.hpp"
 #include "scene/xml_repair.hpp"
 
 namespace cg::scene {
@@ -124,8 +125,12 @@ Scene parse_scene(const std::string& text, const std::string& path, const LoadOp
   if (text.find('\0') != std::string::npos)
     throw UserError(SourcePos{path, 0}, "the file holds NUL bytes: not a text scene file (UTF-16 or binary?)");
 
-  const RepairedXml repaired = repair_xml(text);
+  RepairedXml repaired = repair_xml(text);
   for (const XmlRepair& r : repaired.repairs) ctx.warn(r.line, r.what);
+  const std::vector<DroppedAttributes> dropped = drop_excess_attributes(repaired.text);
+  for (const DroppedAttributes& d : dropped)
+    ctx.warn(d.line, std::string(1, '<').append(shown_name(d.element)).append("> has ") + grouped(d.total) +
+                         " attributes; those after the first " + std::to_string(kMaxAttributes) + " are ignored");
   tinyxml2::XMLDocument doc;
   parse_xml(doc, repaired.text, path);
 
@@ -142,13 +147,23 @@ Scene parse_scene(const std::string& text, const std::string& path, const LoadOp
     ctx.warn(e->GetLineNum(), "element " + tag(*e) + " after the root " + tag(*root) + " ignored");
 
   AssetResolver assets(path, options, scene);
-  read_root(*root, ctx, assets, scene);
+  try {
+    read_root(*root, ctx, assets, scene);
+  } catch (const UserError& e) {
+    // An error about an element whose attributes were cut short may be about one of those.
+    for (const DroppedAttributes& d : dropped)
+      if (d.line == e.where().line && e.where().file == path)
+        throw UserError(e.where(), e.bare() + " (attributes after the first " + std::to_string(kMaxAttributes) +
+                                       " of this element were ignored)");
+    throw;
+  }
+  ctx.finish_warnings();
   if (!scene.camera.from_file) scene.camera = anim::frame_scene(scene);
   return scene;
 }
 
 Scene load_scene(const std::string& path, const LoadOptions& options) {
-  return parse_scene(read_file(path), path, options);
+  return parse_scene(read_file(path, kMaxSceneFileBytes, "scene file"), path, options);
 }
 
 }  // namespace cg::scene

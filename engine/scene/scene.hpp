@@ -8,6 +8,7 @@
 //  - every Model::mesh indexes meshes; every Model::texture is -1 or indexes textures.
 //  - transforms of a group are in document order; each applies after the previous one,
 //    as glTranslate/glRotate/glScale calls would.
+#include <cstdint>
 #include <string>
 #include <variant>
 #include <vector>
@@ -133,7 +134,13 @@ struct LoadOptions {
   bool read_assets = true;
 };
 
-// Reads a scene file of any dialect (docs/scene-format.md). Throws UserError `file:line: ...`.
+// The largest scene file read: far beyond any scene a person or a script writes (the 10 000-group
+// benchmark scene takes 2 MiB), small enough that a wrong file fails at once.
+inline constexpr std::uint64_t kMaxSceneFileBytes = std::uint64_t{64} << 20;
+
+// Reads a scene file of any dialect (docs/scene-format.md): a regular file of at most
+// kMaxSceneFileBytes (cg::read_file). Throws UserError `file:line: ...`. Keeps no state between
+// calls, so a viewer may reload the same file as often as it likes.
 Scene load_scene(const std::string& path, const LoadOptions& options = {});
 // The same from text in memory; `path` names it in messages and anchors relative asset paths.
 Scene parse_scene(const std::string& text, const std::string& path, const LoadOptions& options = {});

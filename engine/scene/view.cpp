@@ -68,15 +68,24 @@ Camera read_camera(const tinyxml2::XMLElement& e, const LoadContext& ctx) {
     a.warn_unknown();
   }
 
-  const glm::vec3 view = cam.look_at - cam.position;
-  if (view == glm::vec3(0.0f))
+  // In double: a float difference of coordinates near 3e38 overflows, and a float length of a
+  // vector with components past 2e19 does too; neither is "parallel".
+  const glm::dvec3 view = glm::dvec3(cam.look_at) - glm::dvec3(cam.position);
+  if (view == glm::dvec3(0.0))
     ctx.fail(*look_at, "camera lookAt equals its position (" + words(cam.position) + "): no view direction");
+  // The renderer works in float, lengths included: refuse what overflows there.
+  if (!std::isfinite(glm::length(glm::vec3(view))))
+    ctx.fail(*look_at, "camera lookAt (" + words(cam.look_at) + ") is too far from its position (" +
+                           words(cam.position) + "): the view direction overflows a float");
   const int up_line = up ? up->GetLineNum() : e.GetLineNum();
   if (cam.up == glm::vec3(0.0f)) ctx.fail(up_line, "camera up is the zero vector");
-  const float sine = glm::length(glm::cross(glm::normalize(view), glm::normalize(cam.up)));
-  if (!(sine > 1e-6f))
+  if (!std::isfinite(glm::length(cam.up)))
+    ctx.fail(up_line, "camera up (" + words(cam.up) + ") is so long that its length overflows a float");
+  const glm::dvec3 up_direction = glm::dvec3(cam.up) / glm::length(glm::dvec3(cam.up));
+  const double sine = glm::length(glm::cross(view / glm::length(view), up_direction));
+  if (!(sine > 1e-6))
     ctx.fail(up_line, "camera up (" + words(cam.up) + ") is parallel to the view direction (" +
-                          words(view) + "); give an <up> across it");
+                          words(glm::vec3(view)) + "); give an <up> across it");
   const int proj_line = projection ? projection->GetLineNum() : e.GetLineNum();
   if (!(cam.fov_degrees > 0.0f && cam.fov_degrees < 180.0f))
     ctx.fail(proj_line, "projection fov " + number_text(cam.fov_degrees) + " is outside (0, 180) degrees");

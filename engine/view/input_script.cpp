@@ -4,6 +4,7 @@
 
 #include "cg/error.hpp"
 #include "cg/text.hpp"
+#include "output/output_names.hpp"
 
 namespace cg::view {
 
@@ -69,6 +70,8 @@ std::vector<ScriptStep> parse_input_script(const std::string& text, const std::s
       s.event = e, s.line = line;
       steps.push_back(s);
     };
+    if (steps.size() >= kMaxScriptSteps)
+      throw UserError(where, "the script has more than " + grouped(kMaxScriptSteps) + " steps");
     if (command == "key" || command == "press" || command == "release") {
       need(1, "one key name (a letter, space, esc, left, right, up, down, f1)");
       KeyName k;
@@ -84,11 +87,19 @@ std::vector<ScriptStep> parse_input_script(const std::string& text, const std::s
     } else if (command == "wheel") {
       need(1, "a step count (+ zooms in)");
       const int steps_count = integer(args[0]);
+      if (steps_count < -kMaxWheelSteps || steps_count > kMaxWheelSteps)
+        throw UserError(where, "wheel needs a step count in -" + std::to_string(kMaxWheelSteps) + ".." +
+                                   std::to_string(kMaxWheelSteps) + ", got " + quoted(args[0]));
       for (int i = 0; i < (steps_count < 0 ? -steps_count : steps_count); ++i)
         push_event(InputEvent::wheel_event(steps_count > 0 ? 1 : -1));
     } else if (command == "resize") {
       need(2, "width height");
-      push_event(InputEvent::resize(integer(args[0]), integer(args[1])));
+      const int w = integer(args[0]), h = integer(args[1]);
+      // 0 is what a minimised window reports.
+      if (w < 0 || h < 0 || w > kMaxScriptWindowSide || h > kMaxScriptWindowSide)
+        throw UserError(where, "resize needs a width and height in 0.." + std::to_string(kMaxScriptWindowSide) +
+                                   ", got " + quoted(args[0]) + " " + quoted(args[1]));
+      push_event(InputEvent::resize(w, h));
     } else if (command == "advance") {
       need(1, "seconds");
       ScriptStep s;
@@ -97,6 +108,9 @@ std::vector<ScriptStep> parse_input_script(const std::string& text, const std::s
       steps.push_back(s);
     } else if (command == "screenshot") {
       need(1, "a PNG file name");
+      const engine::OutputFormat* format = engine::output_format_of(args[0]);
+      if (!(format && format->extension == ".png") && !engine::written_in_place(args[0]))
+        throw UserError(where, "screenshot needs a file name ending in .png, got " + quoted(args[0]));
       ScriptStep s;
       s.kind = ScriptStep::Kind::kScreenshot, s.path = args[0], s.line = line;
       steps.push_back(s);

@@ -2,6 +2,8 @@
 // Input scripts: a text file of steps the window replays through its event queue instead of
 // waiting for a person (docs/engine.md lists the commands). While a script runs, the scene clock
 // moves only by its `advance` steps, so what it shows is deterministic.
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -18,7 +20,16 @@ struct ScriptStep {
   int line = 0;
 };
 
-// Throws UserError `name:line: ...` for an unknown command or a bad argument.
+// Limits that keep a script from asking for what no window can give: its file's size, its steps
+// in all (a `wheel N` is N steps), a `wheel`'s steps, and a `resize`'s sides (as headless
+// rendering's: a screenshot of the window is read back whole).
+inline constexpr std::uint64_t kMaxScriptFileBytes = std::uint64_t{1} << 20;
+inline constexpr std::size_t kMaxScriptSteps = 1'000'000;
+inline constexpr int kMaxWheelSteps = 1000;
+inline constexpr int kMaxScriptWindowSide = 8192;
+
+// Throws UserError `name:line: ...` for an unknown command, a bad argument, a `screenshot` name
+// that is not FILE.png (or an existing device or FIFO), or a script past the limits above.
 std::vector<ScriptStep> parse_input_script(const std::string& text, const std::string& name);
 
 }  // namespace cg::view
