@@ -179,9 +179,18 @@ TEST(GeneratorCli, bad_counts_name_the_argument_and_the_value) {
 
 TEST(GeneratorCli, bad_sizes_are_refused_nan_and_infinity_included) {
   const std::string dir = cg::test::scratch_dir("cli_bad_sizes");
-  for (const char* bad : {"nan", "NaN", "inf", "-inf", "infinity", "1e39", "-1", "0", "", "1,5", "2x"})
+  for (const char* bad : {"nan", "NaN", "inf", "-inf", "infinity", "-1", "0", "", "1,5", "2x", "+-1", "-+1", "0x10", "1e", ".", "1.5.2"})
     expect_usage_error(generator({"sphere", bad, "10", "10", "s.3d"}, dir),
                        std::string("radius must be a finite number > 0, got \"") + bad + "\"");
+  // Past the limit: the limit is named, not finiteness.
+  for (const char* big : {"1e39", "3e38", "1.5e30"})
+    expect_usage_error(generator({"sphere", big, "10", "10", "s.3d"}, dir),
+                       std::string("radius must be at most 1e30, got \"") + big + "\"");
+  // Below the smallest normal float (1e-50 reads as 0): the lower limit, named.
+  for (const char* tiny : {"1e-45", "1e-39", "1e-50", "-1e-50"})
+    expect_usage_error(generator({"plane", tiny, "2", "p.3d"}, dir),
+                       std::string("length must be at least 1.2e-38 (the smallest normal float; smaller sizes lose "
+                                   "their precision), got \"") + tiny + "\"");
   expect_usage_error(generator({"cone", "1", "-2", "4", "3", "c.3d"}, dir), "height must be a finite number > 0, got \"-2\"");
   expect_usage_error(generator({"ring", "-1", "2", "8", "r.3d"}, dir), "inner-radius must be a finite number >= 0");
   expect_usage_error(generator({"ring", "2", "1", "8", "r.3d"}, dir), "inner-radius must be less than outer-radius");

@@ -107,10 +107,15 @@ TEST_F(SceneErrors, non_numeric_attribute_is_quoted) {
 }
 
 TEST_F(SceneErrors, nan_and_infinite_numbers) {
-  for (const char* v : {"nan", "NaN", "inf", "-Infinity", "1e999"}) {
+  for (const char* v : {"nan", "NaN", "inf", "-Infinity", "+inf", "nan(0x7)"}) {
     const auto e = error(world(std::string("<transform>\n<scale x=\"1\" y=\"") + v + "\" z=\"1\"/>\n</transform>"));
     EXPECT_EQ(e.where().line, 5) << v;
     EXPECT_EQ(e.bare(), std::string("attribute y of <scale> is \"") + v + "\", not a finite number");
+  }
+  // Past the range of a float (and of a double) is out of range, not "not finite".
+  for (const char* v : {"1e39", "1e999", "-3.5e38"}) {
+    const auto e = error(world(std::string("<transform>\n<scale x=\"1\" y=\"") + v + "\" z=\"1\"/>\n</transform>"));
+    EXPECT_EQ(e.bare(), std::string("attribute y of <scale> is \"") + v + "\", out of range (a float holds up to about 3.4e38)");
   }
 }
 
