@@ -10,11 +10,17 @@ namespace cg::engine {
 
 namespace {
 
+std::string shown_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 double parse_number(const std::string& flag, const std::string& value, double min, double max) {
   auto v = parse_double(value);
   if (!v || *v < min || *v > max)
-    throw ArgumentError(flag + " needs a number in [" + std::to_string(min) + ", " +
-                        std::to_string(max) + "], got " + quoted(value));
+    throw ArgumentError(flag + " needs a number in [" + shown_number(min) + ", " + shown_number(max) + "], got " +
+                        quoted(value));
   return *v;
 }
 

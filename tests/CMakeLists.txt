@@ -6,13 +6,17 @@ include(GoogleTest)
 set(CG_OFFICIAL_DIR "${PROJECT_SOURCE_DIR}/../shared/official" CACHE PATH
     "Folder with the staff's phase_1..phase_4 test scenes")
 
-add_library(cg_test_support STATIC support/process.cpp support/paths.cpp)
+add_library(cg_test_support STATIC support/process.cpp support/paths.cpp support/limits.cpp)
 target_include_directories(cg_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cg_test_support PUBLIC GTest::gtest)
 target_compile_definitions(cg_test_support PRIVATE
   CG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CG_BINARY_DIR="${PROJECT_BINARY_DIR}"
   CG_OFFICIAL_DIR="${CG_OFFICIAL_DIR}")
+# Sanitized builds reserve terabytes of address space: memory limits (support/limits.hpp) are off.
+if(CG_SANITIZE)
+  target_compile_definitions(cg_test_support PRIVATE CG_SANITIZED=1)
+endif()
 
 # Unit tests of the pure core: every tests/unit/*_test.cpp.
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/limits.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
 
@@ -19,7 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Seconds a case may run before it counts as a hang (generous: sanitizer builds are slow).
+// Seconds a case may run before it counts as a hang (generous: sanitizer builds are slow). Every
+// case also runs under the memory cap of support/limits.hpp, so an input that makes a tool
+// allocate gigabytes fails its case even where the machine has them.
 constexpr int kHangSeconds = 120;
 
 struct BadInputCase {
@@ -147,12 +150,10 @@ TEST_P(BadInput, ends_as_the_manifest_says) {
 
   std::vector<std::string> args = c.args;
   if (c.tool == "scene") args.insert(args.end(), {"--headless", "--output", "out.png", "--size", "32x32"});
-  std::vector<std::string> argv;
-  if (fs::exists("/usr/bin/timeout"))
-    argv = {"/usr/bin/timeout", "-k", "5", std::to_string(kHangSeconds)};
-  argv.push_back(exe);
-  argv.insert(argv.end(), args.begin(), args.end());
-  const cg::test::ProcessResult r = cg::test::run_process(argv, dir.string());
+  std::vector<std::string> command{exe};
+  command.insert(command.end(), args.begin(), args.end());
+  const cg::test::ProcessResult r =
+      cg::test::run_process(cg::test::with_limits(command, kHangSeconds, cg::test::kHostileRunBytes), dir.string());
 
   const std::string what = "cases.tsv:" + std::to_string(c.manifest_line) + " (" + c.name + "): " +
                            fs::path(exe).filename().string() + " " + joined(args) + "\nstderr:\n" + r.err;
