@@ -26,20 +26,21 @@ std::string reason(int error) { return std::strerror(error); }
 
 // ---- Temporaries the signal handlers remove ---------------------------------------------------
 // A fixed table of lock-free slots, so the handler touches no lock and no allocator. An entry
-// taken out of the table while a handler may be reading it is leaked, not freed (the process is
-// ending anyway).
+// taken out of the table while a cleanup may be reading it is leaked, not freed.
 struct TempEntry {
   int dir_fd;
   char name[256];
+  std::atomic<bool> removed{false};
 };
 constexpr int kSlots = 64;
 std::atomic<TempEntry*> g_slots[kSlots];
-std::atomic<bool> g_signalled{false};
-static_assert(std::atomic<TempEntry*>::is_always_lock_free);
+std::atomic<int> g_cleanups_running{0};
+static_assert(std::atomic<TempEntry*>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
 
 int register_temporary(int dir_fd, const std::string& name) {
   if (name.size() >= sizeof TempEntry::name) return -1;
-  auto* entry = new TempEntry{dir_fd, {}};
+  auto* entry = new TempEntry;
+  entry->dir_fd = dir_fd;
   std::memcpy(entry->name, name.c_str(), name.size() + 1);
   for (int i = 0; i < kSlots; ++i) {
     TempEntry* expected = nullptr;
@@ -49,10 +50,17 @@ int register_temporary(int dir_fd, const std::string& name) {
   return -1;
 }
 
+// True when a cleanup removed the temporary of `slot`.
+bool temporary_removed(int slot) {
+  if (slot < 0) return false;
+  const TempEntry* entry = g_slots[slot].load();
+  return entry && entry->removed.load();
+}
+
 void unregister_temporary(int slot) {
   if (slot < 0) return;
   TempEntry* entry = g_slots[slot].exchange(nullptr);
-  if (!g_signalled.load()) delete entry;
+  if (g_cleanups_running.load() == 0) delete entry;
 }
 
 void on_signal(int sig) {
@@ -155,9 +163,13 @@ unsigned long long next_salt() {
 }  // namespace
 
 void remove_output_temporaries() {
-  g_signalled.store(true);
+  g_cleanups_running.fetch_add(1);
   for (auto& slot : g_slots)
-    if (const TempEntry* entry = slot.load()) ::unlinkat(entry->dir_fd, entry->name, 0);
+    if (TempEntry* entry = slot.load()) {
+      ::unlinkat(entry->dir_fd, entry->name, 0);
+      entry->removed.store(true);
+    }
+  g_cleanups_running.fetch_sub(1);
 }
 
 void check_output_path(const std::string& path) {
@@ -272,7 +284,7 @@ void OutputFile::commit() {
   int error = write_errno_;
   if (::close(fd_) != 0 && error == 0) error = errno;
   fd_ = -1;
-  if (error == 0 && !in_place_ && g_signalled.load()) error = EINTR;
+  if (error == 0 && !in_place_ && temporary_removed(cleanup_slot_)) error = EINTR;
   if (error != 0) {
     discard();
     fail(path_, "write failed: " + reason(error));

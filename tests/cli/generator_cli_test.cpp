@@ -273,6 +273,22 @@ TEST(GeneratorCli, failed_run_leaves_no_output_and_no_temporary) {
   EXPECT_EQ(listing(dir), (std::vector<std::string>{"old.3d", "taken.3d"}));
 }
 
+TEST(GeneratorCli, extreme_accepted_sizes_write_finite_unit_normals) {
+  const std::string dir = cg::test::scratch_dir("cli_extreme_sizes");
+  // Once: plane 1e-45 and sizes 1e-38 .. 1e-19 and 1e20 .. 1e30 wrote "-nan" for every normal.
+  for (const char* size : {"1.2e-38", "1e-30", "1e-19", "1e20", "1e30"}) {
+    for (const std::vector<std::string>& c : std::vector<std::vector<std::string>>{
+             {"plane", size, "2", "p.3d"}, {"box", size, "2", "b.3d"}, {"cone", "1", size, "6", "2", "c.3d"},
+             {"cylinder", size, size, "6", "2", "y.3d"}, {"sphere", size, "6", "4", "s.3d"}}) {
+      const ProcessResult r = generator(c, dir);
+      ASSERT_EQ(r.exit_code, 0) << c[0] << " " << size << ": " << r.err;
+      const cg::Mesh mesh = cg::read_model_file(dir + "/" + c.back());
+      for (const cg::Vertex& v : mesh.vertices)
+        ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-5f) << c[0] << " " << size;
+    }
+  }
+}
+
 TEST(GeneratorCli, successful_run_leaves_only_its_output) {
   const std::string dir = cg::test::scratch_dir("cli_only_output");
   expect_success(generator({"torus", "1", "0.25", "16", "8", "t.3d"}, dir), dir, "t.3d");

@@ -1,6 +1,7 @@
 // The real window, under a private Xvfb: driven by an input script replayed through the viewer's event
 // queue (deterministic), and by real X events from xdotool. The scripted screenshot must equal a
 // reviewed golden and the headless frame of the same viewer state.
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -103,6 +104,33 @@ TEST_F(Window, survives_a_resize_to_zero) {
   const auto r = under_xvfb({CG_ENGINE_EXE, scene_path_, "--script", "script.txt"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(folder_ + "/small.png"));
+}
+
+// A script that is a FIFO nobody writes to is refused at once (it would hang the window).
+TEST_F(Window, a_script_that_is_a_fifo_is_refused_without_waiting) {
+  ASSERT_EQ(::mkfifo((folder_ + "/script.fifo").c_str(), 0600), 0);
+  const auto r = under_xvfb({CG_ENGINE_EXE, scene_path_, "--script", "script.fifo"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err, "engine: script.fifo: is a named pipe (FIFO), not a regular file\n");
+}
+
+// A screenshot never overwrites one of the run's inputs: refused at its script line, the file kept.
+TEST_F(Window, a_screenshot_over_an_input_is_refused_at_its_line) {
+  std::FILE* f = std::fopen((folder_ + "/script.txt").c_str(), "w");
+  std::fputs("advance 0.1\nscreenshot checker.png\nquit\n", f);
+  std::fclose(f);
+  std::FILE* s = std::fopen((folder_ + "/textured.xml").c_str(), "w");
+  std::fputs("<world><group><models><model file=\"plane.3d\" texture=\"checker.png\"/></models></group></world>\n", s);
+  std::fclose(s);
+  const auto before = fs::file_size(folder_ + "/checker.png");
+  const auto r = under_xvfb({CG_ENGINE_EXE, "textured.xml", "--script", "script.txt"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("engine: script.txt:2: screenshot checker.png is the texture ./checker.png of this run; an "
+                       "output never overwrites an input"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(fs::file_size(folder_ + "/checker.png"), before);
+  EXPECT_NO_THROW(cg::read_image(folder_ + "/checker.png"));
 }
 
 }  // namespace
