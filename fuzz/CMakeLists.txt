@@ -1,7 +1,11 @@
-# libFuzzer targets for the three readers of user files. Built only with clang and -DCG_FUZZ=ON
+# libFuzzer targets for the readers of user files. Built only with clang and -DCG_FUZZ=ON
 # (scripts/fuzz.sh configures build-fuzz/ that way, with -DCG_SANITIZE=ON for ASan + UBSan):
-#   fuzz_patch  cg::parse_patch, then tessellate     fuzz_model  cg::parse_model
-#   fuzz_scene  cg::scene::parse_scene without reading assets
+#   in memory:   fuzz_patch  cg::parse_patch, then tessellate     fuzz_model  cg::parse_model
+#                fuzz_scene  cg::scene::parse_scene without reading assets
+#   through files (the block reader, image decoding, the writers and OutputFile):
+#                fuzz_model_file  read_model_file at any block size, then every writer and back
+#                fuzz_image_file  read_image, then write_png and back
+#                fuzz_scene_file  load_scene reading every model and texture it names
 # Each target's seed corpus is copied to <build>/fuzz/corpus/<target>/ at build time.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(WARNING "CG_FUZZ needs clang (libFuzzer); configure with CXX=clang++ CC=clang. Skipping fuzz/.")
@@ -27,12 +31,18 @@ function(cg_fuzz_target name source)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(${name} PRIVATE ${ARGN})
-  target_compile_definitions(${name} PRIVATE CG_FUZZ_ASSET_DIR="${CG_FUZZ_ASSET_DIR}")
+  target_compile_definitions(${name} PRIVATE CG_FUZZ_ASSET_DIR="${CG_FUZZ_ASSET_DIR}"
+    CG_FUZZ_FILE_ASSET_DIR="${CG_FUZZ_FILE_ASSET_DIR}")
 endfunction()
+# fuzz_scene_file reads its assets: here every name the seeds use holds a real small model or image.
+set(CG_FUZZ_FILE_ASSET_DIR ${CMAKE_CURRENT_BINARY_DIR}/file-assets)
 
 cg_fuzz_target(fuzz_patch fuzz_patch.cpp cg_common)
 cg_fuzz_target(fuzz_model fuzz_model.cpp cg_common)
 cg_fuzz_target(fuzz_scene fuzz_scene.cpp cg_engine_core)
+cg_fuzz_target(fuzz_model_file fuzz_model_file.cpp cg_common)
+cg_fuzz_target(fuzz_image_file fuzz_image_file.cpp cg_common)
+cg_fuzz_target(fuzz_scene_file fuzz_scene_file.cpp cg_engine_core)
 
 # ---- seed corpora ----------------------------------------------------------------------------
 set(src ${PROJECT_SOURCE_DIR})
@@ -57,9 +67,16 @@ function(cg_fuzz_seeds target)
   add_custom_target(${target}_seeds DEPENDS ${outputs})
   add_dependencies(${target} ${target}_seeds)
 endfunction()
+file(GLOB_RECURSE image_seeds CONFIGURE_DEPENDS
+  ${src}/tests/data/*.png ${src}/tests/bad_inputs/*.png ${src}/tests/bad_inputs/*.jpg ${src}/tests/bad_inputs/*.bmp
+  ${src}/tests/bad_inputs/*.tga ${src}/tests/bad_inputs/*.gif ${src}/tests/bad_inputs/*.psd ${src}/tests/bad_inputs/*.ppm
+  ${src}/tests/bad_inputs/*.hdr ${src}/fuzz/seeds/image/*)
 cg_fuzz_seeds(fuzz_patch ${patch_seeds})
 cg_fuzz_seeds(fuzz_model ${model_seeds})
 cg_fuzz_seeds(fuzz_scene ${scene_seeds})
+cg_fuzz_seeds(fuzz_model_file ${model_seeds})
+cg_fuzz_seeds(fuzz_image_file ${image_seeds})
+cg_fuzz_seeds(fuzz_scene_file ${scene_seeds})
 
 # Stand-ins for the asset names in the scene seeds (file="..." and texture="...").
 set(asset_names)
@@ -79,5 +96,18 @@ list(REMOVE_DUPLICATES asset_names)
 foreach(name ${asset_names})
   if(NOT EXISTS ${CG_FUZZ_ASSET_DIR}/${name})
     file(WRITE ${CG_FUZZ_ASSET_DIR}/${name} "")
+  endif()
+endforeach()
+
+# Real stand-ins for fuzz_scene_file: a triangle under every model name, a 2x2 PNG under every
+# other (the readers tell forms by content, so a .jpg name holding PNG bytes is read as PNG).
+file(READ ${src}/tests/bad_inputs/shared/tri.3d stand_in_model)
+foreach(name ${asset_names})
+  if(NOT EXISTS ${CG_FUZZ_FILE_ASSET_DIR}/${name})
+    if(name MATCHES "\\.(3d|indexed|obj)$")
+      file(WRITE ${CG_FUZZ_FILE_ASSET_DIR}/${name} "${stand_in_model}")
+    else()
+      configure_file(${src}/tests/bad_inputs/shared/tiny.png ${CG_FUZZ_FILE_ASSET_DIR}/${name} COPYONLY)
+    endif()
   endif()
 endforeach()

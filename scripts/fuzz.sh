@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
 # Fuzzes the readers of user files with libFuzzer: builds build-fuzz/ with clang, -DCG_FUZZ=ON
 # and AddressSanitizer + UndefinedBehaviorSanitizer, then runs each target for SECONDS.
-#   scripts/fuzz.sh SECONDS [TARGET...]      targets: fuzz_patch fuzz_model fuzz_scene (default all)
+#   scripts/fuzz.sh SECONDS [TARGET...]      (default: every target below)
+# targets: in memory   fuzz_patch fuzz_model fuzz_scene
+#          through files (block reader, image decoding, writers)
+#                      fuzz_model_file fuzz_image_file fuzz_scene_file
+# For each it prints its coverage: edges reached of those instrumented (libFuzzer's "cov"), its
+# features ("ft") and corpus size.
 # Inputs that crash (or leak, or break a checked invariant) are saved as
 # build-fuzz/crashes/<target>-crash-<sha1>; the corpus each run grows is kept in
 # build-fuzz/corpus-run/<target>/ and reused by the next run. Reproduce one with
@@ -13,8 +18,10 @@ cd "$(dirname "$0")/.."
 seconds=${1:?usage: scripts/fuzz.sh SECONDS [TARGET...]}
 shift
 targets=("$@")
-((${#targets[@]})) || targets=(fuzz_patch fuzz_model fuzz_scene)
+((${#targets[@]})) || targets=(fuzz_patch fuzz_model fuzz_scene fuzz_model_file fuzz_image_file fuzz_scene_file)
 build=${FUZZ_BUILD_DIR:-$PWD/build-fuzz}
+# The file targets write each input to a scratch folder: in memory where there is a tmpfs.
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCG_FUZZ=ON -DCG_SANITIZE=ON \
   -DCG_BUILD_TESTS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
@@ -32,7 +39,13 @@ for t in "${targets[@]}"; do
     -artifact_prefix="$build/crashes/$t-" "$build/corpus-run/$t" "$build/fuzz/corpus/$t" \
     >"$log" 2>&1 || status=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  echo "$t: ${execs:-?} executions, exit $status, corpus $(ls "$build/corpus-run/$t" | wc -l) inputs (log: $log)"
+  edges=$(sed -n 's/.*(\([0-9]*\) inline 8-bit counters).*/\1/p' "$log" | head -1)
+  last=$(grep -E "^#[0-9]+.* cov: " "$log" | tail -1 || true)
+  cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$last")
+  ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$last")
+  share=$(awk -v c="${cov:-0}" -v e="${edges:-0}" 'BEGIN { if (e > 0) printf "%.1f%%", 100 * c / e; else print "?" }')
+  echo "$t: ${execs:-?} executions, exit $status, coverage ${cov:-?} of ${edges:-?} edges ($share), ${ft:-?} features," \
+    "corpus $(ls "$build/corpus-run/$t" | wc -l) inputs (log: $log)"
   if ((status != 0)); then
     found=1
     grep -E "ERROR|SUMMARY|check failed|Test unit written" "$log" | head -20 || true

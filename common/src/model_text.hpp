@@ -56,13 +56,12 @@ class LineReader {
       const std::size_t available = size_ - pos_;
       if (const void* nl = std::memchr(begin, '\n', available)) {
         const auto length = static_cast<std::size_t>(static_cast<const char*>(nl) - begin);
+        if (length > kMaxLineBytes) too_long();
         line = std::string_view(begin, length);
         pos_ += length + 1;
         return true;
       }
-      if (size_ - pos_ > kMaxLineBytes)
-        throw UserError(SourcePos{name_, line_ + 1}, "a line longer than " + human_bytes(kMaxLineBytes) +
-                                                         ": not a model file");
+      if (size_ - pos_ > kMaxLineBytes) too_long();
       if (!refill()) {
         if (size_ == pos_) return false;
         line = std::string_view(data_ + pos_, size_ - pos_);  // last line, no newline
@@ -70,6 +69,11 @@ class LineReader {
         return true;
       }
     }
+  }
+
+  // (The same in memory and streaming, so both read every file alike.)
+  [[noreturn]] void too_long() const {
+    throw UserError(SourcePos{name_, line_ + 1}, "a line longer than " + human_bytes(kMaxLineBytes) + ": not a model file");
   }
 
   // Streaming only: keeps the unread rest, reads the next block after it. False at end of file.
