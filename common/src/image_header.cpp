@@ -21,6 +21,7 @@ U64 ceil_div(U64 a, U64 b) { return a / b + (a % b != 0); }
 struct Bytes {
   const ReadAt& read_at;
   U64 size;
+  std::size_t read(U64 offset, unsigned char* out, std::size_t n) const { return read_at(offset, out, n); }
 
   // Fills `out` with `n` bytes at `offset`; false when the file is shorter.
   bool get(U64 offset, unsigned char* out, std::size_t n) const {
@@ -141,15 +142,40 @@ Header psd(const Bytes& b) {
   return h;
 }
 
+// The position of the next marker at or after `at` in entropy-coded data (0xFF followed by a byte
+// other than 0x00 (a stuffed 0xFF), a restart marker or another fill 0xFF), or the file's size.
+U64 next_marker(const Bytes& b, U64 at) {
+  unsigned char chunk[65536];
+  bool after_ff = false;
+  while (at < b.size) {
+    const std::size_t n = static_cast<std::size_t>(std::min<U64>(sizeof chunk, b.size - at));
+    if (b.read(at, chunk, n) != n) return b.size;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (after_ff && chunk[i] != 0x00 && chunk[i] != 0xFF && !(chunk[i] >= 0xD0 && chunk[i] <= 0xD7))
+        return at + i - 1;
+      after_ff = chunk[i] == 0xFF;
+    }
+    at += n;
+  }
+  return b.size;
+}
+
 // JPEG: markers up to the frame header (SOFn). stb decodes baseline and progressive Huffman
 // JPEGs. The component of full resolution has ceil(w/8) x ceil(h/8) blocks, and its first (DC)
-// scan spends at least one bit on each.
+// scan spends at least one bit on each. After the frame header the scans are counted: each one
+// costs a pass over every block, and a few bytes of EOB runs make one, so a file of many scans
+// would take hours to decode; real progressive files have about ten.
 Header jpeg(const Bytes& b) {
+  Header frame;  // set once the frame header is read
+  std::uint64_t scans = 0;
   U64 at = 2;
-  for (int segment = 0; segment < 100000; ++segment) {
+  for (int segment = 0; segment < 1000000; ++segment) {
     unsigned char m[2];
-    if (!b.get(at, m, 2)) return unsupported("JPEG", "the file ends before its frame header (truncated)");
-    if (m[0] != 0xFF) return unsupported("JPEG", "a marker is missing before the frame header (corrupt)");
+    if (!b.get(at, m, 2)) break;
+    if (m[0] != 0xFF) {
+      if (frame.format.empty()) return unsupported("JPEG", "a marker is missing before the frame header (corrupt)");
+      break;  // stb judges what follows
+    }
     const unsigned marker = m[1];
     if (marker == 0xFF) {  // fill byte
       ++at;
@@ -159,30 +185,39 @@ Header jpeg(const Bytes& b) {
       at += 2;
       continue;
     }
-    if (marker == 0xD9 || marker == 0xDA)
+    if (marker == 0xD9) break;  // end of image
+    if (marker == 0xDA && frame.format.empty())
       return unsupported("JPEG", "the image data starts before any frame header (corrupt)");
     unsigned char s[8];
-    if (!b.get(at + 2, s, 2)) return unsupported("JPEG", "the file ends before its frame header (truncated)");
+    if (!b.get(at + 2, s, 2)) break;
     const U64 length = be16(s);
+    if (length < 2) {
+      if (frame.format.empty()) return unsupported("JPEG", "a marker segment has a bad length (corrupt)");
+      break;
+    }
     const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
-    if (sof) {
+    if (sof && frame.format.empty()) {
       if (marker != 0xC0 && marker != 0xC1 && marker != 0xC2)
         return unsupported("JPEG", "lossless, hierarchical and arithmetic-coded JPEGs are not supported; save it as a "
                                    "baseline or progressive JPEG, or as PNG");
       if (!b.get(at + 2, s, 8)) return unsupported("JPEG", "the file ends inside its frame header (truncated)");
-      Header h;
-      h.format = "JPEG";
-      h.height = be16(s + 3);
-      h.width = be16(s + 5);
-      if (h.height == 0)
+      frame.format = "JPEG";
+      frame.height = be16(s + 3);
+      frame.width = be16(s + 5);
+      if (frame.height == 0)
         return unsupported("JPEG", "a JPEG whose height comes after the image data (DNL) is not supported");
-      h.min_file_bytes = add(at + 2 + length, ceil_div(mul(ceil_div(h.width, 8), ceil_div(h.height, 8)), 8));
-      return h;
+      frame.min_file_bytes = add(at + 2 + length, ceil_div(mul(ceil_div(frame.width, 8), ceil_div(frame.height, 8)), 8));
     }
-    if (length < 2) return unsupported("JPEG", "a marker segment has a bad length (corrupt)");
     at += 2 + length;
+    if (marker == 0xDA) {
+      if (++scans > kMaxJpegScans)
+        return unsupported("JPEG", "it has more than " + std::to_string(kMaxJpegScans) +
+                                       " scans (a progressive JPEG has about 10); a file built to take hours to decode");
+      at = next_marker(b, at);
+    }
   }
-  return unsupported("JPEG", "no frame header among the first 100000 marker segments (corrupt)");
+  if (frame.format.empty()) return unsupported("JPEG", "the file ends before its frame header (truncated)");
+  return frame;
 }
 
 bool pnm_space(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }

@@ -26,6 +26,9 @@ using ReadAt = std::function<std::size_t(std::uint64_t offset, unsigned char* ou
 
 Header read_header(const ReadAt& read_at, std::uint64_t file_size);
 
+// The most scans a JPEG may have (each costs a pass over every block; see image_header.cpp).
+inline constexpr std::uint64_t kMaxJpegScans = 100;
+
 // The formats the reader decodes, for messages.
 inline constexpr const char* kReadableFormats = "PNG, JPEG, BMP, TGA, GIF, PSD and binary PPM/PGM";
 

@@ -89,6 +89,11 @@ Camera read_camera(const tinyxml2::XMLElement& e, const LoadContext& ctx) {
   const int proj_line = projection ? projection->GetLineNum() : e.GetLineNum();
   if (!(cam.fov_degrees > 0.0f && cam.fov_degrees < 180.0f))
     ctx.fail(proj_line, "projection fov " + number_text(cam.fov_degrees) + " is outside (0, 180) degrees");
+  // The renderer's perspective divides by tan(fov / 2) in float: a fov so small that it
+  // overflows draws nothing, so it is refused by name.
+  if (!std::isfinite(1.0f / std::tan(glm::radians(cam.fov_degrees) / 2.0f)))
+    ctx.fail(proj_line, "projection fov " + number_text(cam.fov_degrees) +
+                            " is so small that the projection overflows a float");
   if (!(cam.near_plane > 0.0f))
     ctx.fail(proj_line, "projection near " + number_text(cam.near_plane) + " must be more than 0");
   if (!(cam.far_plane > cam.near_plane))

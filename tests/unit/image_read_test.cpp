@@ -96,6 +96,23 @@ TEST_F(ImageRead, headers_claiming_more_than_the_file_holds_are_refused_before_d
   EXPECT_THAT(error_of(write("cut.png", whole.substr(0, whole.size() / 2))), HasSubstr("cut.png: the file ends inside the image data (truncated)"));
 }
 
+TEST_F(ImageRead, a_jpeg_of_a_thousand_scans_is_refused_before_decoding) {
+  // Each scan costs a pass over every block, and a few bytes make one.
+  ASSERT_TRUE(stbi_write_jpg(path("one.jpg").c_str(), 8, 6, 3, rgb_.data(), 90));
+  std::ifstream in(path("one.jpg"), std::ios::binary);
+  const std::string jpg((std::istreambuf_iterator<char>(in)), {});
+  const std::size_t sos = jpg.find("\xff\xda"), eoi = jpg.rfind("\xff\xd9");
+  ASSERT_NE(sos, std::string::npos);
+  std::string many = jpg.substr(0, sos);
+  for (int i = 0; i < 1000; ++i) many += jpg.substr(sos, eoi - sos);
+  many += "\xff\xd9";
+  EXPECT_THAT(error_of(write("many.jpg", many)), HasSubstr("JPEG: it has more than 100 scans"));
+  std::string hundred = jpg.substr(0, sos);
+  for (int i = 0; i < 100; ++i) hundred += jpg.substr(sos, eoi - sos);
+  hundred += "\xff\xd9";
+  EXPECT_THAT(error_of(write("hundred.jpg", hundred)), ::testing::Not(HasSubstr("scans")));
+}
+
 TEST_F(ImageRead, sides_and_pixel_counts_past_the_limits_are_refused) {
   const std::string ihdr_16384 = "\x89PNG\r\n\x1a\n" + be32(13) + "IHDR" + be32(16384) + be32(16384) + "\x08\x06" +
                                  std::string(3, '\0') + be32(0);

@@ -97,6 +97,10 @@ TEST_F(SceneLimits, a_camera_whose_view_overflows_a_float_says_so) {
   EXPECT_THAT(error_of(camera("1e20", "0")), HasSubstr("the view direction overflows a float"));
   EXPECT_EQ(error_of(camera("10", "0", "x=\"0\" y=\"3e38\" z=\"3e38\"")),
             file_ + ":5: camera up (0 3e+38 3e+38) is so long that its length overflows a float");
+  const std::string tiny_fov = camera("10", "0");
+  EXPECT_EQ(error_of(tiny_fov.substr(0, tiny_fov.find("</camera>")) + "<projection fov=\"1e-37\" near=\"1\" far=\"100\"/>\n" +
+                     tiny_fov.substr(tiny_fov.find("</camera>"))),
+            file_ + ":6: projection fov 1e-37 is so small that the projection overflows a float");
   // Large but representable: loads, and a real "parallel" is still called that.
   EXPECT_EQ(error_of(camera("1e15", "0")), "");
   EXPECT_THAT(error_of(camera("10", "0", "x=\"1e15\" y=\"0\" z=\"0\"")), HasSubstr("is parallel to the view direction"));
