@@ -179,6 +179,11 @@ void check_output_path(const std::string& path) {
   struct stat dir {};
   if (::stat(t.dir.c_str(), &dir) != 0) fail(path, "cannot write: " + reason(errno));
   if (!S_ISDIR(dir.st_mode)) fail(path, "cannot write: " + reason(ENOTDIR));
+  if (t.exists) return;
+  const long max = ::pathconf(t.dir.c_str(), _PC_NAME_MAX);
+  if (max > 0 && static_cast<long>(t.name.size()) > max)
+    fail(path, "cannot write: the name is " + std::to_string(t.name.size()) + " bytes long; this folder allows " +
+                   std::to_string(max));
 }
 
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
