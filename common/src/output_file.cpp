@@ -214,15 +214,20 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
     final_name_ = t.name;
     for (int attempt = 0; fd_ < 0; ++attempt) {
       temp_name_ = temporary_name(t.name, max, next_salt());
+      // Registered before it exists, so a signal arriving the moment it is created (from any
+      // thread) still finds it; removing a name that does not exist yet is harmless.
+      cleanup_slot_ = register_temporary(dir_fd_, temp_name_);
       fd_ = ::openat(dir_fd_, temp_name_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-      if (fd_ < 0 && (errno != EEXIST || attempt == 100)) {
+      if (fd_ < 0) {
         const int error = errno;
+        unregister_temporary(cleanup_slot_);
+        cleanup_slot_ = -1;
+        if (error == EEXIST && attempt < 100) continue;
         ::close(dir_fd_);
         dir_fd_ = -1;
         fail(path_, "cannot write: " + reason(error));
       }
     }
-    cleanup_slot_ = register_temporary(dir_fd_, temp_name_);
     // A replaced file keeps its permissions.
     if (t.exists) ::fchmod(fd_, t.info.st_mode & 07777);
   }
