@@ -1,6 +1,7 @@
 #include "scene/xml_document.hpp"
 
 #include "cg/error.hpp"
+#include "cg/text.hpp"
 
 namespace cg::scene {
 
@@ -37,11 +38,10 @@ std::string detail(const tinyxml2::XMLDocument& doc) {
   if (colon == std::string::npos) return {};
   std::string d = s.substr(colon + 2);
   const std::string element = "XMLElement name=";
-  if (d.starts_with(element)) {
-    d.replace(0, element.size(), "<");
-    d.push_back('>');
-  }
-  return d;
+  // The detail quotes the file (a declaration's text, an element's name): escaped and cut, so
+  // the message stays one line.
+  if (d.starts_with(element)) return std::string(1, '<').append(shown_name(std::string_view(d).substr(element.size()))).append(">");
+  return shown_name(d);
 }
 
 }  // namespace
