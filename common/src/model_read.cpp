@@ -78,9 +78,12 @@ Header parse_header(const LineReader& r, std::string_view line) {
 // kFirstReserve items is made at once, for the rest once that many lines have been read.
 constexpr std::uint64_t kFirstReserve = std::uint64_t{1} << 20;
 
+// Makes room for `adding` more items of `count` in all (never past `count`, so `v` is never
+// grown by doubling: its memory stays the data's).
 template <typename T>
-void make_room(std::vector<T>& v, std::uint64_t count) {
-  if (v.size() == v.capacity()) v.reserve(static_cast<std::size_t>(v.size() == 0 ? std::min(count, kFirstReserve) : count));
+void make_room(std::vector<T>& v, std::uint64_t count, std::size_t adding) {
+  if (v.capacity() - v.size() >= adding) return;
+  v.reserve(static_cast<std::size_t>(v.empty() ? std::max<std::uint64_t>(std::min(count, kFirstReserve), adding) : count));
 }
 
 Mesh parse_cg3d(LineReader& r, std::string_view header_line, std::uint64_t text_size) {
@@ -110,7 +113,7 @@ Mesh parse_cg3d(LineReader& r, std::string_view header_line, std::uint64_t text_
     if (n != expected)
       r.fail("vertex line needs " + std::to_string(expected) + " numbers, has " +
              (n > 8 ? std::string("more") : std::to_string(n)));
-    make_room(mesh.vertices, h.vertices);
+    make_room(mesh.vertices, h.vertices, 1);
     Vertex& v = mesh.vertices.emplace_back();
     v.position = {field_float(r, f[0]), field_float(r, f[1]), field_float(r, f[2])};
     int c = 3;
@@ -134,8 +137,8 @@ Mesh parse_cg3d(LineReader& r, std::string_view header_line, std::uint64_t text_
                  std::to_string(h.vertices) + " vertices)");
         corner[c] = static_cast<std::uint32_t>(*idx);
       }
-      make_room(mesh.indices, corner_count);
-      mesh.indices.insert(mesh.indices.end(), corner, corner + 3);
+      make_room(mesh.indices, corner_count, 3);
+      for (const std::uint32_t c : corner) mesh.indices.push_back(c);
     }
   }
   if (r.next(line)) r.fail("unexpected data after the last " + std::string(h.indexed ? "triangle" : "vertex"));

@@ -67,17 +67,35 @@ Decimal scan_decimal(std::string_view s, bool integer_only) {
   return d;
 }
 
+// Removes one leading '+' (from_chars takes '-' but not '+'); false when nothing follows it or
+// a second sign does ("+-1").
+bool strip_plus(std::string_view& s) {
+  if (s.empty()) return false;
+  if (s.front() != '+') return true;
+  s.remove_prefix(1);
+  return !s.empty() && s.front() != '+' && s.front() != '-';
+}
+
+// std::from_chars reads exactly this grammar once a '+' is stripped and a second sign refused,
+// except that it also takes "inf" and "nan" (refused below as not finite), so the grammar is
+// checked only on the rare path where from_chars says "out of range": to tell a value too small
+// (rounded to zero) from one too large. (Checking every number first cost about 40 % of a model
+// read.)
 template <typename T>
 std::optional<T> parse_real(std::string_view s) {
-  const Decimal d = scan_decimal(s, false);
-  if (!d.valid) return std::nullopt;
-  if (s.front() == '+') s.remove_prefix(1);  // from_chars takes '-' but not '+'
+  const std::string_view text = s;
+  if (!strip_plus(s)) return std::nullopt;
   T value{};
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (ec == std::errc::result_out_of_range && !d.zero && d.magnitude < 0)
-    return d.negative ? -T(0) : T(0);  // too small for T: rounds to zero
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value)) return std::nullopt;
-  return value;
+  if (ec == std::errc() && end == s.data() + s.size()) {
+    if (!std::isfinite(value)) return std::nullopt;
+    return value;
+  }
+  if (ec == std::errc::result_out_of_range) {
+    const Decimal d = scan_decimal(text, false);
+    if (d.valid && !d.zero && d.magnitude < 0) return d.negative ? -T(0) : T(0);  // too small: rounds to zero
+  }
+  return std::nullopt;
 }
 
 // "nan", "-inf", "Infinity", "nan(0x7)": what C would read as a non-finite value.
@@ -93,8 +111,7 @@ std::optional<float> parse_float(std::string_view s) { return parse_real<float>(
 std::optional<double> parse_double(std::string_view s) { return parse_real<double>(s); }
 
 std::optional<long long> parse_int(std::string_view s) {
-  if (!scan_decimal(s, true).valid) return std::nullopt;
-  if (s.front() == '+') s.remove_prefix(1);
+  if (!strip_plus(s)) return std::nullopt;
   long long value = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
