@@ -13,8 +13,11 @@ add_library(cg_common STATIC
   src/catmull_rom.cpp
   src/image.cpp
   src/image_header.cpp
+  src/stb_decoder.cpp
   src/text_buffer.cpp
 )
 target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
+# stb_image's own code is not ours to warn about.
+set_source_files_properties(src/stb_decoder.cpp PROPERTIES COMPILE_OPTIONS -w)
 find_package(Threads REQUIRED)
 target_link_libraries(cg_common PUBLIC cg_glm Threads::Threads PRIVATE stb)

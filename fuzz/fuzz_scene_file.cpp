@@ -14,6 +14,7 @@
 #include "cg/error.hpp"
 #include "fuzz_check.hpp"
 #include "fuzz_files.hpp"
+#include "fuzz_scene_check.hpp"
 #include "output/output_names.hpp"
 #include "scene/load_context.hpp"
 #include "scene/scene.hpp"
@@ -29,14 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     CG_FUZZ_CHECK(std::string(e.what()).find('\n') == std::string::npos);
     return 0;
   }
-  CG_FUZZ_CHECK(!scene.groups.empty() && scene.groups[0].parent == -1);
-  for (std::size_t i = 1; i < scene.groups.size(); ++i)
-    CG_FUZZ_CHECK(scene.groups[i].parent >= 0 && static_cast<std::size_t>(scene.groups[i].parent) < i);
-  for (const cg::scene::Group& g : scene.groups)
-    for (const cg::scene::Model& m : g.models) {
-      CG_FUZZ_CHECK(m.mesh < scene.meshes.size());
-      CG_FUZZ_CHECK(m.texture == -1 || (m.texture >= 0 && static_cast<std::size_t>(m.texture) < scene.textures.size()));
-    }
+  cg::fuzz::check_scene(scene);
   for (const cg::scene::MeshAsset& m : scene.meshes) cg::fuzz::check_mesh(m.mesh);
   for (const cg::scene::TextureAsset& t : scene.textures)
     CG_FUZZ_CHECK(t.image.pixels.size() == static_cast<std::size_t>(t.image.width) * t.image.height * 4);

@@ -2,7 +2,6 @@
 
 #include <cstring>
 
-#include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
 #include "cg/error.hpp"
@@ -10,6 +9,7 @@
 #include "cg/output_file.hpp"
 #include "cg/text.hpp"
 #include "image_header.hpp"
+#include "stb_decoder.hpp"
 
 namespace cg {
 
@@ -19,7 +19,7 @@ namespace {
 
 // stb_image's reasons are terse ("outofdata", "bad huffman code"); the common ones in words.
 std::string decode_failure(const std::string& format) {
-  const char* raw = stbi_failure_reason();
+  const char* raw = stb_decoder::reason();
   const std::string why = raw ? raw : "";
   if (why == "outofdata" || why == "unexpected end")
     return "the file ends inside the image data (truncated)";
@@ -28,7 +28,7 @@ std::string decode_failure(const std::string& format) {
   return "the " + format + " data is corrupt (the decoder says \"" + why + "\")";
 }
 
-// stb reads through these, from the already opened file.
+// The decoder reads through these, from the already opened file.
 struct Source {
   InputFile* file;
   std::uint64_t position = 0;
@@ -80,12 +80,11 @@ Image read_image(const std::string& path) {
                    ": it is truncated, or its header is wrong");
 
   Source source{&file};
-  const stbi_io_callbacks callbacks{read_callback, skip_callback, eof_callback};
-  int w = 0, h = 0, channels = 0;
-  unsigned char* data = stbi_load_from_callbacks(&callbacks, &source, &w, &h, &channels, 4);
+  int w = 0, h = 0;
+  unsigned char* data = stb_decoder::load_rgba({&source, read_callback, skip_callback, eof_callback}, &w, &h);
   if (!data) fail(path, decode_failure(header.format));
   if (static_cast<std::uint64_t>(w) != header.width || static_cast<std::uint64_t>(h) != header.height) {
-    stbi_image_free(data);
+    stb_decoder::release(data);
     fail(path, "the " + header.format + " decoder read " + dimensions(w, h) + " pixels, the header says " + size +
                    " (corrupt)");
   }
@@ -93,7 +92,7 @@ Image read_image(const std::string& path) {
   image.width = w;
   image.height = h;
   image.pixels.assign(data, data + static_cast<std::size_t>(w) * h * 4);
-  stbi_image_free(data);
+  stb_decoder::release(data);
   return image;
 }
 

@@ -160,6 +160,26 @@ U64 next_marker(const Bytes& b, U64 at) {
   return b.size;
 }
 
+// A DHT segment's tables: stb_image 2.27 (Debian 12's) builds each into arrays of 256 codes
+// without checking that a table's 16 counts add up to no more (a heap overflow, fixed upstream in
+// 2.28), so such a table is refused here. Empty when the tables are fine.
+std::string huffman_tables_problem(const Bytes& b, U64 at, U64 length) {
+  unsigned char table[17];
+  while (length >= 17) {
+    // Past the end of the file stb reads zeros; so does this check.
+    std::memset(table, 0, sizeof table);
+    if (at < b.size) b.read(at, table, static_cast<std::size_t>(std::min<U64>(sizeof table, b.size - at)));
+    if ((table[0] >> 4) > 1 || (table[0] & 15) > 3) return "a Huffman table header is corrupt";
+    U64 codes = 0;
+    for (int i = 1; i <= 16; ++i) codes += table[i];
+    if (codes > 256) return "a Huffman table claims " + std::to_string(codes) + " codes, more than 256 (corrupt)";
+    if (17 + codes > length) return {};
+    at += 17 + codes;
+    length -= 17 + codes;
+  }
+  return {};
+}
+
 // JPEG: markers up to the frame header (SOFn). stb decodes baseline and progressive Huffman
 // JPEGs. The component of full resolution has ceil(w/8) x ceil(h/8) blocks, and its first (DC)
 // scan spends at least one bit on each. After the frame header the scans are counted: each one
@@ -169,12 +189,14 @@ Header jpeg(const Bytes& b) {
   Header frame;  // set once the frame header is read
   std::uint64_t scans = 0;
   U64 at = 2;
-  for (int segment = 0; segment < 1000000; ++segment) {
+  for (int segment = 0;; ++segment) {
+    if (segment == 1000000) return unsupported("JPEG", "more than a million marker segments (corrupt)");
     unsigned char m[2];
     if (!b.get(at, m, 2)) break;
     if (m[0] != 0xFF) {
       if (frame.format.empty()) return unsupported("JPEG", "a marker is missing before the frame header (corrupt)");
-      break;  // stb judges what follows
+      at = next_marker(b, at);  // junk between segments: stb skips it to the next marker too
+      continue;
     }
     const unsigned marker = m[1];
     if (marker == 0xFF) {  // fill byte
@@ -191,10 +213,7 @@ Header jpeg(const Bytes& b) {
     unsigned char s[8];
     if (!b.get(at + 2, s, 2)) break;
     const U64 length = be16(s);
-    if (length < 2) {
-      if (frame.format.empty()) return unsupported("JPEG", "a marker segment has a bad length (corrupt)");
-      break;
-    }
+    if (length < 2) return unsupported("JPEG", "a marker segment has a bad length (corrupt)");
     const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
     if (sof && frame.format.empty()) {
       if (marker != 0xC0 && marker != 0xC1 && marker != 0xC2)
@@ -207,6 +226,10 @@ Header jpeg(const Bytes& b) {
       if (frame.height == 0)
         return unsupported("JPEG", "a JPEG whose height comes after the image data (DNL) is not supported");
       frame.min_file_bytes = add(at + 2 + length, ceil_div(mul(ceil_div(frame.width, 8), ceil_div(frame.height, 8)), 8));
+    }
+    if (marker == 0xC4) {
+      const std::string why = huffman_tables_problem(b, at + 4, length - 2);
+      if (!why.empty()) return unsupported("JPEG", why);
     }
     at += 2 + length;
     if (marker == 0xDA) {
@@ -250,7 +273,11 @@ Header pnm(const Bytes& b) {
   h.height = values[1];
   if (values[2] == 0 || values[2] > 65535)
     return unsupported("PNM", "the header's maximum sample value " + std::to_string(values[2]) + " is outside 1..65535");
-  const U64 channels = p[1] == '6' ? 3 : 1, bytes = values[2] > 255 ? 2 : 1;
+  // stb_image 2.27 reads 16-bit samples into a buffer it then treats as 8-bit when it adds the
+  // alpha channel (a heap over-read, fixed upstream in 2.28).
+  if (values[2] > 255)
+    return unsupported("PNM", "16-bit PGM/PPM is not supported; save it with 8-bit samples, or as PNG");
+  const U64 channels = p[1] == '6' ? 3 : 1, bytes = 1;
   h.min_file_bytes = add(i + 1, mul(mul(h.width, h.height), channels, bytes));
   return h;
 }

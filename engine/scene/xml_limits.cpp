@@ -3,20 +3,13 @@
 #include <algorithm>
 #include <string_view>
 
+#include "scene/xml_names.hpp"
+
 namespace cg::scene {
 
-namespace {
-
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
-
-bool is_name_start(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == ':' ||
-         static_cast<unsigned char>(c) >= 0x80;
-}
-
-bool is_name_char(char c) { return is_name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
-
-}  // namespace
+using xml::is_name_char;
+using xml::is_name_start;
+using xml::is_space;
 
 std::vector<DroppedAttributes> drop_excess_attributes(std::string& text, std::size_t max) {
   std::vector<DroppedAttributes> dropped;

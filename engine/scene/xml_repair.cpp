@@ -2,20 +2,15 @@
 
 #include <algorithm>
 
+#include "scene/xml_names.hpp"
+
 namespace cg::scene {
 
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
-
-bool is_name_start(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == ':' ||
-         static_cast<unsigned char>(c) >= 0x80;
-}
-
-bool is_name_char(char c) {
-  return is_name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.';
-}
+using xml::is_name_char;
+using xml::is_name_start;
+using xml::is_space;
 
 // Copies the input to the output, mending as it goes. `line_` always counts the newlines of the
 // input consumed so far; since newlines are only ever copied, it is also the output's line.

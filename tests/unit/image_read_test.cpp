@@ -55,7 +55,7 @@ TEST_F(ImageRead, every_supported_format_decodes_to_its_size) {
   ASSERT_TRUE(stbi_write_tga(path("a.tga").c_str(), 8, 6, 3, rgb_.data()));
   ASSERT_TRUE(stbi_write_jpg(path("a.jpg").c_str(), 8, 6, 3, rgb_.data(), 90));
   write("a.ppm", "P6\n# a comment\n8 6\n255\n" + std::string(rgb_.begin(), rgb_.end()));
-  write("a.pgm", "P5 8 6 65535\n" + std::string(8 * 6 * 2, '\x40'));
+  write("a.pgm", "P5 8 6 255\n" + std::string(8 * 6, '\x40'));
   // A 1 x 1 GIF and a 2 x 2 raw RGB PSD, written out by hand.
   write("a.gif", std::string("GIF89a\x01\x00\x01\x00\x80\x00\x00\xff\x00\x00\x00\x00\x00,\x00\x00\x00\x00\x01\x00\x01\x00"
                              "\x00\x02\x02\x44\x01\x00;", 35));
@@ -133,6 +133,22 @@ TEST_F(ImageRead, what_is_no_image_or_an_unsupported_variant_says_so) {
   EXPECT_THAT(error_of(write("t.ppm", "P3 1 1 255\n0 0 0\n")), HasSubstr("text (P1-P3) and bitmap (P4) PNM"));
   EXPECT_THAT(error_of(write("j.jpg", "\xff\xd8\xff\xe0\x00\x10JFIF")), HasSubstr("JPEG: the file ends before its frame header"));
   EXPECT_THAT(error_of(write("n.ppm", "P6 99999999999 1 255\n")), HasSubstr("more than 10 digits"));
+}
+
+// Inputs that break Debian's stb_image 2.27 (heap overflows fixed upstream in 2.28) are refused
+// before it sees them.
+TEST_F(ImageRead, inputs_known_to_break_the_decoder_are_refused_first) {
+  EXPECT_THAT(error_of(write("w.pgm", "P5 8 6 65535\n" + std::string(8 * 6 * 2, '\x40'))),
+              HasSubstr("16-bit PGM/PPM is not supported"));
+  ASSERT_TRUE(stbi_write_jpg(path("ok.jpg").c_str(), 8, 6, 3, rgb_.data(), 90));
+  std::ifstream in(path("ok.jpg"), std::ios::binary);
+  std::string jpg((std::istreambuf_iterator<char>(in)), {});
+  const std::size_t dht = jpg.find("\xff\xc4");
+  ASSERT_NE(dht, std::string::npos);
+  // The first table's 16 counts (after the segment length and the class/id byte) made to add up
+  // to 16 x 255 codes.
+  for (int i = 0; i < 16; ++i) jpg[dht + 5 + static_cast<std::size_t>(i)] = '\xff';
+  EXPECT_THAT(error_of(write("dht.jpg", jpg)), HasSubstr("JPEG: a Huffman table claims 4080 codes, more than 256"));
 }
 
 }  // namespace
