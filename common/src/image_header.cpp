@@ -163,19 +163,42 @@ U64 next_marker(const Bytes& b, U64 at) {
 // A DHT segment's tables: stb_image 2.27 (Debian 12's) builds each into arrays of 256 codes
 // without checking that a table's 16 counts add up to no more (a heap overflow, fixed upstream in
 // 2.28), so such a table is refused here. Empty when the tables are fine.
-std::string huffman_tables_problem(const Bytes& b, U64 at, U64 length) {
+std::string huffman_tables_problem(const Bytes& b, U64 at, U64 length, bool defined[2][4]) {
   unsigned char table[17];
   while (length >= 17) {
     // Past the end of the file stb reads zeros; so does this check.
     std::memset(table, 0, sizeof table);
     if (at < b.size) b.read(at, table, static_cast<std::size_t>(std::min<U64>(sizeof table, b.size - at)));
     if ((table[0] >> 4) > 1 || (table[0] & 15) > 3) return "a Huffman table header is corrupt";
+    defined[table[0] >> 4][table[0] & 15] = true;
     U64 codes = 0;
     for (int i = 1; i <= 16; ++i) codes += table[i];
     if (codes > 256) return "a Huffman table claims " + std::to_string(codes) + " codes, more than 256 (corrupt)";
     if (17 + codes > length) return {};
     at += 17 + codes;
     length -= 17 + codes;
+  }
+  return {};
+}
+
+// A scan's tables: stb_image 2.27 decodes with whatever table a scan names, and one the file never
+// defined is uninitialised memory (its assertion fails, or it reads garbage). Empty when every
+// table the scan uses was defined before it.
+std::string scan_tables_problem(const Bytes& b, U64 at, const bool defined[2][4]) {
+  unsigned char header[1 + 4 * 2 + 3];
+  std::memset(header, 0, sizeof header);
+  if (at < b.size) b.read(at, header, static_cast<std::size_t>(std::min<U64>(sizeof header, b.size - at)));
+  const unsigned components = header[0];
+  if (components < 1 || components > 4) return {};  // stb refuses it itself
+  const unsigned char* tail = header + 1 + 2 * components;
+  const unsigned first = tail[0], last = tail[1], high = tail[2] >> 4;
+  for (unsigned k = 0; k < components; ++k) {
+    const unsigned dc = header[2 + 2 * k] >> 4, ac = header[2 + 2 * k] & 15;
+    if (dc > 3 || ac > 3) return {};  // stb refuses it itself
+    if (first == 0 && high == 0 && !defined[0][dc])
+      return "a scan uses DC Huffman table " + std::to_string(dc) + ", which the file never defined (corrupt)";
+    if (last > 0 && !defined[1][ac])
+      return "a scan uses AC Huffman table " + std::to_string(ac) + ", which the file never defined (corrupt)";
   }
   return {};
 }
@@ -188,6 +211,7 @@ std::string huffman_tables_problem(const Bytes& b, U64 at, U64 length) {
 Header jpeg(const Bytes& b) {
   Header frame;  // set once the frame header is read
   std::uint64_t scans = 0;
+  bool tables[2][4] = {};  // Huffman tables defined so far: [DC or AC][id]
   U64 at = 2;
   for (int segment = 0;; ++segment) {
     if (segment == 1000000) return unsupported("JPEG", "more than a million marker segments (corrupt)");
@@ -228,7 +252,11 @@ Header jpeg(const Bytes& b) {
       frame.min_file_bytes = add(at + 2 + length, ceil_div(mul(ceil_div(frame.width, 8), ceil_div(frame.height, 8)), 8));
     }
     if (marker == 0xC4) {
-      const std::string why = huffman_tables_problem(b, at + 4, length - 2);
+      const std::string why = huffman_tables_problem(b, at + 4, length - 2, tables);
+      if (!why.empty()) return unsupported("JPEG", why);
+    }
+    if (marker == 0xDA) {
+      const std::string why = scan_tables_problem(b, at + 4, tables);
       if (!why.empty()) return unsupported("JPEG", why);
     }
     at += 2 + length;
