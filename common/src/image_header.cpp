@@ -165,7 +165,9 @@ U64 next_marker(const Bytes& b, U64 at) {
 // 2.28), so such a table is refused here. Empty when the tables are fine.
 std::string huffman_tables_problem(const Bytes& b, U64 at, U64 length, bool defined[2][4]) {
   unsigned char table[17];
-  while (length >= 17) {
+  // As stb reads them: another table while any of the segment's length is left, however little.
+  std::int64_t left = static_cast<std::int64_t>(length);
+  while (left > 0) {
     // Past the end of the file stb reads zeros; so does this check.
     std::memset(table, 0, sizeof table);
     if (at < b.size) b.read(at, table, static_cast<std::size_t>(std::min<U64>(sizeof table, b.size - at)));
@@ -174,9 +176,8 @@ std::string huffman_tables_problem(const Bytes& b, U64 at, U64 length, bool defi
     U64 codes = 0;
     for (int i = 1; i <= 16; ++i) codes += table[i];
     if (codes > 256) return "a Huffman table claims " + std::to_string(codes) + " codes, more than 256 (corrupt)";
-    if (17 + codes > length) return {};
     at += 17 + codes;
-    length -= 17 + codes;
+    left -= static_cast<std::int64_t>(17 + codes);
   }
   return {};
 }
