@@ -17,7 +17,11 @@ add_library(cg_common STATIC
   src/text_buffer.cpp
 )
 target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
-# stb_image's own code is not ours to warn about.
-set_source_files_properties(src/stb_decoder.cpp PROPERTIES COMPILE_OPTIONS -w)
+# stb_image's own code is not ours to warn about. Under the sanitizers its shifts past the width
+# its signed overflows on corrupt data (wrong pixels on any real machine, no memory harm) and its
+# zero-byte memcpy from a null buffer are
+# let through, so that fuzzing reaches the out-of-bounds accesses that matter.
+set_source_files_properties(src/stb_decoder.cpp PROPERTIES COMPILE_OPTIONS
+  "-w;$<$<BOOL:${CG_SANITIZE}>:-fno-sanitize=shift,signed-integer-overflow,nonnull-attribute>")
 find_package(Threads REQUIRED)
 target_link_libraries(cg_common PUBLIC cg_glm Threads::Threads PRIVATE stb)
