@@ -2,6 +2,8 @@
 add_library(cg_common STATIC
   src/mesh.cpp
   src/text.cpp
+  src/error.cpp
+  src/input_file.cpp
   src/output_file.cpp
   src/float_text.cpp
   src/model_write.cpp
@@ -19,8 +21,16 @@ add_library(cg_common STATIC
   src/gltf_write.cpp
   src/gltf_mesh_file.cpp
   src/mesh_normals.cpp
+  src/image_header.cpp
+  src/stb_decoder.cpp
 )
 target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generated)
+# stb_image's own code is not ours to warn about. Under the sanitizers its shifts past the width
+# its signed overflows on corrupt data (wrong pixels on any real machine, no memory harm) and its
+# zero-byte memcpy from a null buffer are
+# let through, so that fuzzing reaches the out-of-bounds accesses that matter.
+set_source_files_properties(src/stb_decoder.cpp PROPERTIES COMPILE_OPTIONS
+  "-w;$<$<BOOL:${CG_SANITIZE}>:-fno-sanitize=shift,signed-integer-overflow,nonnull-attribute>")
 find_package(Threads REQUIRED)
 find_package(fmt REQUIRED)  # Dragonbox: shortest float text (float_text.cpp); header-only: one
                             # shared library fewer to load in every generator run
@@ -41,6 +51,6 @@ add_library(cg_import STATIC
   src/import/assimp_import.cpp
   src/import/ply_check.cpp
 )
-target_link_libraries(cg_import PUBLIC cg_common PRIVATE assimp::assimp stb)
+target_link_libraries(cg_import PUBLIC cg_common PRIVATE assimp::assimp)
 # tinygltf's own code is not the project's: its warnings are not ours to fix.
 set_source_files_properties(src/import/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")

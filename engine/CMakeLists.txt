@@ -4,6 +4,7 @@ add_library(cg_engine_core STATIC
   scene/loader.cpp
   scene/xml_repair.cpp
   scene/xml_document.cpp
+  scene/xml_limits.cpp
   scene/load_context.cpp
   scene/attributes.cpp
   scene/asset_resolver.cpp
@@ -33,9 +34,10 @@ add_library(cg_engine_core STATIC
   cull/frustum.cpp
   output/png_sequence.cpp
   output/background_sink.cpp
+  output/output_names.cpp
 )
 target_include_directories(cg_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2 stb cg_import)
+target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2 cg_import)
 
 # cg_render: the only code that calls GL. It names gl* functions directly (render/gl.hpp) and
 # links no GL library itself: each program below links exactly one.

@@ -4,17 +4,24 @@
 
 #include "cg/gltf_mesh_file.hpp"
 #include "cg/text.hpp"
+#include "output/output_names.hpp"
 #include "platform/headless_context.hpp"
 
 namespace cg::engine {
 
 namespace {
 
+std::string shown_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 double parse_number(const std::string& flag, const std::string& value, double min, double max) {
   auto v = parse_double(value);
   if (!v || *v < min || *v > max)
-    throw ArgumentError(flag + " needs a number in [" + std::to_string(min) + ", " +
-                        std::to_string(max) + "], got " + quoted(value));
+    throw ArgumentError(flag + " needs a number in [" + shown_number(min) + ", " + shown_number(max) + "], got " +
+                        quoted(value));
   return *v;
 }
 
@@ -64,7 +71,7 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
     else if (a == "--no-ui") o.ui = false;
     else if (a == "--export") o.export_path = value();
     else if (a == "--export-cycle") o.export_cycle = parse_number(a, value(), 0.001, 1e6), wants_cycle = true;
-    else if (a.size() > 1 && a[0] == '-') throw ArgumentError("unknown option " + a);
+    else if (a.size() > 1 && a[0] == '-') throw ArgumentError("unknown option " + shown_name(a));
     else if (o.scene_file.empty()) o.scene_file = a;
     else throw ArgumentError("only one scene file, got " + quoted(o.scene_file) + " and " + quoted(a));
   }
@@ -75,6 +82,10 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
   if (wants_cycle && o.export_path.empty()) throw ArgumentError("--export-cycle is for --export");
   if (o.headless && o.output.empty()) throw ArgumentError("--headless needs --output FILE.png");
   if (!o.headless && !o.output.empty()) throw ArgumentError("--output is for --headless");
+  if (o.headless) {
+    const std::string problem = output_name_problem(o.output);
+    if (!problem.empty()) throw ArgumentError("--output " + shown_path(o.output) + " " + problem);
+  }
   if (!o.headless && (wants_frames || wants_fps))
     throw ArgumentError("--frames and --fps are for --headless");
   return o;

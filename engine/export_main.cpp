@@ -1,15 +1,18 @@
 #include "export_main.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 
+#include "cg/input_file.hpp"
+#include "cg/output_file.hpp"
 #include "cg/text.hpp"
 #include "export/scene_export.hpp"
+#include "output/output_names.hpp"
 
 namespace cg::engine {
 
 namespace {
-
 
 std::string count(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
@@ -20,17 +23,27 @@ std::string count(std::size_t n, const char* one, const char* many) {
 int run_export(const scene::Scene& scene, const EngineOptions& options) {
   gltf_export::ExportOptions export_options;
   export_options.cycle = options.export_cycle;
+  // Every file the export writes (the .gltf's .bin and images beside it too) is checked before
+  // any is: never one of the run's inputs, always a name that can be written.
+  const RunInputs inputs(scene, options.script);
+  export_options.vet_output = [&](const std::string& path) {
+    const std::string input = inputs.input_named(path);
+    if (!input.empty())
+      throw ArgumentError("--export would write " + shown_path(path) + ", which is " + input +
+                          " of this run; an output never overwrites an input");
+    check_output_path(path);
+  };
   const gltf_export::ExportSummary s = gltf_export::write_scene(scene, options.export_path, export_options);
-  for (const std::string& w : s.warnings) std::fprintf(stderr, "%s\n", w.c_str());
-  double bytes = 0;
+  for (const std::string& w : s.warnings) std::fprintf(stderr, "%s\n", message_line(w).c_str());
+  std::uint64_t bytes = 0;
   std::string beside;
   for (std::size_t i = 0; i < s.files.size(); ++i) {
     std::error_code ec;
     const auto size = std::filesystem::file_size(s.files[i], ec);
-    if (!ec) bytes += static_cast<double>(size);
-    if (i > 0) beside += (i > 1 ? ", " : " with ") + s.files[i];
+    if (!ec) bytes += size;
+    if (i > 0) beside += (i > 1 ? ", " : " with ") + shown_path(s.files[i]);
   }
-  std::printf("wrote %s%s (%s): %s, %s, %s, %s, %s, 1 camera\n", s.files[0].c_str(), beside.c_str(),
+  std::printf("wrote %s%s (%s): %s, %s, %s, %s, %s, 1 camera\n", shown_path(s.files[0]).c_str(), beside.c_str(),
               human_bytes(bytes).c_str(), count(s.nodes, "node", "nodes").c_str(),
               count(s.meshes, "mesh", "meshes").c_str(), count(s.materials, "material", "materials").c_str(),
               count(s.textures, "texture", "textures").c_str(), count(s.lights, "light", "lights").c_str());

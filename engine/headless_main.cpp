@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cg/error.hpp"
+#include "cg/text.hpp"
 #include "output/background_sink.hpp"
 #include "output/png_sequence.hpp"
 #include "platform/headless_renderer.hpp"
@@ -19,7 +20,7 @@ int run_headless(const scene::Scene& scene, const EngineOptions& options) {
                         " is larger than headless rendering allows (" +
                         std::to_string(platform::kMaxHeadlessSide) + " a side); pass --size WxH");
   platform::HeadlessRenderer renderer(scene, width, height);
-  for (const std::string& w : renderer.renderer().warnings()) std::fprintf(stderr, "%s\n", w.c_str());
+  for (const std::string& w : renderer.renderer().warnings()) std::fprintf(stderr, "%s\n", message_line(w).c_str());
   // Frames are encoded and written on another thread while the next one is drawn.
   output::BackgroundSink sink(std::make_unique<output::PngSequence>(
       [&](int k) { return frame_path(options.output, k, options.frames); }));
@@ -31,7 +32,7 @@ int run_headless(const scene::Scene& scene, const EngineOptions& options) {
   sink.finish();
   for (int k = 0; k < options.frames; ++k)
     if (options.frames <= 3 || k == 0 || k == options.frames - 1)
-      std::printf("wrote %s (%dx%d, t=%g s)\n", frame_path(options.output, k, options.frames).c_str(), width,
+      std::printf("wrote %s (%dx%d, t=%g s)\n", shown_path(frame_path(options.output, k, options.frames)).c_str(), width,
                   height, options.time + k / options.fps);
   if (options.frames > 3) std::printf("wrote %d frames\n", options.frames);
   return 0;

@@ -44,7 +44,8 @@ std::string uri_for(const std::string& name) {
 
 const char* extension_for(const std::string& mime) { return mime == "image/jpeg" ? ".jpg" : ".png"; }
 
-std::vector<std::string> write_glb(const Document& doc, const std::string& path) {
+std::vector<std::string> write_glb(const Document& doc, const std::string& path, const PathVet& vet) {
+  if (vet) vet(path);
   Json json = doc.json;
   std::vector<std::uint8_t> bin = doc.bin;
   for (std::size_t i = 0; i < doc.images.size(); ++i) {
@@ -76,26 +77,34 @@ std::vector<std::string> write_glb(const Document& doc, const std::string& path)
   return {path};
 }
 
-std::vector<std::string> write_separate(const Document& doc, const std::string& path) {
+std::vector<std::string> write_separate(const Document& doc, const std::string& path, const PathVet& vet) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const std::string stem = target.stem().string();
   auto beside = [&](const std::string& name) { return (target.parent_path() / name).string(); };
   Json json = doc.json;
   std::vector<std::string> written{path};
+  std::string bin_name;
+  std::vector<std::string> image_names;
+  if (!doc.bin.empty()) bin_name = stem + ".bin";
+  for (std::size_t i = 0; i < doc.images.size(); ++i)
+    image_names.push_back(stem + "_" + std::to_string(i) + extension_for(doc.images[i].mime));
+  if (vet) {
+    vet(path);
+    if (!bin_name.empty()) vet(beside(bin_name));
+    for (const std::string& name : image_names) vet(beside(name));
+  }
   // The main file is committed last, so a .gltf never names a file that is not there.
   std::vector<std::unique_ptr<OutputFile>> parts;
-  if (!doc.bin.empty()) {
-    const std::string name = stem + ".bin";
-    json["buffers"] = Json::array({{{"byteLength", doc.bin.size()}, {"uri", uri_for(name)}}});
-    parts.push_back(std::make_unique<OutputFile>(beside(name)));
+  if (!bin_name.empty()) {
+    json["buffers"] = Json::array({{{"byteLength", doc.bin.size()}, {"uri", uri_for(bin_name)}}});
+    parts.push_back(std::make_unique<OutputFile>(beside(bin_name)));
     parts.back()->put(std::string_view(reinterpret_cast<const char*>(doc.bin.data()), doc.bin.size()));
   }
   for (std::size_t i = 0; i < doc.images.size(); ++i) {
-    const std::string name = stem + "_" + std::to_string(i) + extension_for(doc.images[i].mime);
-    json["images"][i]["uri"] = uri_for(name);
+    json["images"][i]["uri"] = uri_for(image_names[i]);
     json["images"][i].erase("mimeType");
-    parts.push_back(std::make_unique<OutputFile>(beside(name)));
+    parts.push_back(std::make_unique<OutputFile>(beside(image_names[i])));
     const auto& bytes = doc.images[i].bytes;
     parts.back()->put(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   }
@@ -114,8 +123,8 @@ std::vector<std::string> write_separate(const Document& doc, const std::string& 
 
 bool is_gltf_path(const std::string& path) { return has_suffix(path, ".glb") || has_suffix(path, ".gltf"); }
 
-std::vector<std::string> write_gltf(const Document& doc, const std::string& path) {
-  return has_suffix(path, ".glb") ? write_glb(doc, path) : write_separate(doc, path);
+std::vector<std::string> write_gltf(const Document& doc, const std::string& path, const PathVet& vet) {
+  return has_suffix(path, ".glb") ? write_glb(doc, path, vet) : write_separate(doc, path, vet);
 }
 
 }  // namespace cg::gltf

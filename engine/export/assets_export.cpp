@@ -4,9 +4,9 @@
 #include <cstring>
 #include <filesystem>
 
-#include <stb/stb_image_write.h>
-
 #include "cg/error.hpp"
+#include "cg/input_file.hpp"
+#include "cg/png_write.hpp"
 #include "cg/text.hpp"
 
 namespace cg::gltf_export {
@@ -16,12 +16,6 @@ namespace {
 using gltf::Json;
 
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
-
-void append_bytes(void* context, void* data, int size) {
-  auto* out = static_cast<std::vector<std::uint8_t>*>(context);
-  const auto* bytes = static_cast<const std::uint8_t*>(data);
-  out->insert(out->end(), bytes, bytes + size);
-}
 
 // The texture as glTF can hold it: the file itself when it is a PNG or a JPEG (the two image
 // formats of core glTF), else the decoded pixels encoded as PNG.
@@ -42,9 +36,7 @@ gltf::EmbeddedImage embeddable(const scene::TextureAsset& texture) {
   }
   const Image& image = texture.image;
   if (image.width <= 0 || image.height <= 0) return out;
-  if (!stbi_write_png_to_func(append_bytes, &out.bytes, image.width, image.height, 4, image.pixels.data(),
-                              image.width * 4))
-    throw UserError(SourcePos{texture.path, 0}, "PNG encoding failed");
+  encode_png(image, out.bytes);
   out.mime = "image/png";
   return out;
 }

@@ -212,7 +212,7 @@ gltf::Document build_document(const scene::Scene& scene, const ExportOptions& op
 ExportSummary write_scene(const scene::Scene& scene, const std::string& path, const ExportOptions& options) {
   ExportSummary summary;
   const gltf::Document doc = build_document(scene, options, summary);
-  summary.files = gltf::write_gltf(doc, path);
+  summary.files = gltf::write_gltf(doc, path, options.vet_output);
   return summary;
 }
 

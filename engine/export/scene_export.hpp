@@ -23,6 +23,7 @@ struct ExportOptions {
   double max_common_cycle = 3600;  // the longest common cycle taken as "reasonable"
   double position_tolerance = 1e-4;
   double angle_tolerance_degrees = 0.02;
+  gltf::PathVet vet_output;        // called with every file to be written, before any is (gltf.hpp)
 };
 
 struct ExportSummary {

@@ -16,6 +16,7 @@
 #include "cg/image.hpp"
 #include "cg/text.hpp"
 #include "headless_main.hpp"
+#include "output/output_names.hpp"
 #include "platform/dri_pin.hpp"
 #include "platform/live_scene.hpp"
 #include "render/highlight.hpp"
@@ -50,6 +51,7 @@ struct WindowState {
   std::unique_ptr<view::ScriptPlayer> script;
   bool scripted = false;
   bool drawn_once = false;  // a script starts after the first frame, as a person would
+  std::string script_file;  // for the places of its screenshots' errors
   int last_ms = 0;
   int title_since_ms = -1000000;
   int screenshot_count = 0;
@@ -61,12 +63,24 @@ WindowState* g = nullptr;
 
 double seconds_now() { return glutGet(GLUT_ELAPSED_TIME) / 1000.0; }
 
-void save_screenshot(const std::string& path) {
+// `line` is the script line asking for it (0 for the p key).
+void save_screenshot(const std::string& path, int line) {
   try {
+    // The scene now shown (it may have been reloaded) names the inputs.
+    const std::string input = RunInputs(g->live->scene(), g->script_file).input_named(path);
+    if (!input.empty()) {
+      const std::string what = "screenshot " + shown_path(path) + " is " + input + " of this run; an output never "
+                               "overwrites an input";
+      if (line > 0) throw UserError(SourcePos{g->script_file, line}, what);
+      throw UserError(what);
+    }
     write_png(path, render::read_framebuffer(g->viewer->width(), g->viewer->height()));
-    std::printf("wrote %s (t=%g s)\n", path.c_str(), g->viewer->clock().time());
+    std::printf("wrote %s (t=%g s)\n", shown_path(path).c_str(), g->viewer->clock().time());
   } catch (const UserError& e) {
-    std::fprintf(stderr, "engine: %s\n", e.what());
+    std::fprintf(stderr, "engine: %s\n", message_line(e.what()).c_str());
+    if (g->scripted) g->exit_status = 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "engine: out of memory for a %dx%d screenshot\n", g->viewer->width(), g->viewer->height());
     if (g->scripted) g->exit_status = 1;
   }
 }
@@ -131,7 +145,7 @@ void display() {
     ScriptHost host;
     work = g->script->run(host);
     if (!work.error.empty()) {
-      std::fprintf(stderr, "engine: %s\n", work.error.c_str());
+      std::fprintf(stderr, "engine: %s\n", message_line(work.error).c_str());
       g->exit_status = 1;
       close_window();
       return;
@@ -171,11 +185,11 @@ void display() {
                          view::selected_items(scene, g->frame, v.selection()));
   if (panel) g->imgui->end_frame();
 
-  if (work.screenshot) save_screenshot(*work.screenshot);
+  if (work.screenshot) save_screenshot(*work.screenshot, work.screenshot_line);
   if (v.take_screenshot_request()) {
     char name[64];
     std::snprintf(name, sizeof name, "screenshot-%03d.png", g->screenshot_count++);
-    save_screenshot(name);
+    save_screenshot(name, 0);
   }
   if (v.take_help_request()) std::fputs(view::key_bindings_text().c_str(), stdout);
   const std::string message = v.take_message();
@@ -250,8 +264,10 @@ int run_window(scene::Scene& scene, const EngineOptions& options, int argc, char
   g = &state;
   if (!options.script.empty()) {
     state.script = std::make_unique<view::ScriptPlayer>(
-        view::parse_input_script(read_file(options.script), options.script), options.script);
+        view::parse_input_script(read_file(options.script, view::kMaxScriptFileBytes, "input script"), options.script),
+        options.script);
     state.scripted = true;
+    state.script_file = options.script;
   }
   const int width = options.width > 0 ? options.width : scene.window.width;
   const int height = options.height > 0 ? options.height : scene.window.height;
@@ -277,7 +293,7 @@ int run_window(scene::Scene& scene, const EngineOptions& options, int argc, char
   state.live = std::make_unique<platform::LiveScene>(std::move(scene));
   state.cycle = view::scene_cycle(state.live->scene());
   state.imgui = std::make_unique<ui::ImGuiLayer>(width, height);
-  for (const std::string& w : state.live->renderer().warnings()) std::fprintf(stderr, "%s\n", w.c_str());
+  for (const std::string& w : state.live->renderer().warnings()) std::fprintf(stderr, "%s\n", message_line(w).c_str());
   if (!state.scripted) std::fputs(view::key_bindings_text().c_str(), stdout);
   std::fflush(stdout);
   install_callbacks();

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "cg/error.hpp"
+#include "cg/text.hpp"
 #include "view/selection.hpp"
 
 namespace cg::platform {
@@ -56,15 +57,15 @@ LiveScene::Outcome LiveScene::update(double now_seconds, view::Viewer& viewer) {
   }
   if (!error.empty()) {
     if (error != reload_.error())
-      std::fprintf(stderr, "engine: reload failed, still showing the last good scene: %s\n", error.c_str());
+      std::fprintf(stderr, "engine: reload failed, still showing the last good scene: %s\n", message_line(error).c_str());
     reload_.failed(error);
     return Outcome::kFailed;
   }
   reload_.succeeded();
   collect_warnings();
   watch_files();
-  for (const std::string& w : warnings_) std::fprintf(stderr, "%s\n", w.c_str());
-  std::printf("reloaded %s\n", scene_->file.c_str());
+  for (const std::string& w : warnings_) std::fprintf(stderr, "%s\n", message_line(w).c_str());
+  std::printf("reloaded %s\n", shown_path(scene_->file).c_str());
   return Outcome::kReloaded;
 }
 

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "cg/text.hpp"
+
 namespace cg::view {
 
 ScriptPlayer::ScriptPlayer(std::vector<ScriptStep> steps, std::string name)
@@ -28,6 +30,7 @@ ScriptPlayer::FrameWork ScriptPlayer::run(Host& host) {
       case ScriptStep::Kind::kScreenshot:
         consume();
         work.screenshot = step.path;
+        work.screenshot_line = step.line;
         return work;
       case ScriptStep::Kind::kQuit:
         consume();
@@ -37,8 +40,8 @@ ScriptPlayer::FrameWork ScriptPlayer::run(Host& host) {
         consume();
         const auto at = host.panel_control(step.label);
         if (!at) {
-          work.error = where(step) + ": the panel shows no control \"" + step.label +
-                       "\" (is the panel on, and its section open?)";
+          work.error = where(step) + ": the panel shows no control " + quoted(step.label) +
+                       " (is the panel on, and its section open?)";
           return work;
         }
         const std::vector<ScriptStep> click = click_steps(at->first, at->second, step.line);

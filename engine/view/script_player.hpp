@@ -36,6 +36,7 @@ class ScriptPlayer {
 
   struct FrameWork {
     std::optional<std::string> screenshot;  // save the drawn frame here
+    int screenshot_line = 0;                // the script line asking for it
     bool quit = false;                      // close the window after this frame
     std::string error;                      // "script:line: ...": the script cannot go on
   };

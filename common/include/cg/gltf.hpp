@@ -8,6 +8,7 @@
 //  - json["images"][i] matches images[i] (its bufferView or uri is filled in by write_gltf);
 //  - indices into the JSON arrays are what the add_* functions returned.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -100,7 +101,9 @@ float shininess_for(float roughness);
 // Writes `doc` to `path`: ".glb" (case-insensitive) as one binary file, anything else as .gltf
 // JSON with `<stem>.bin` and `<stem>_<n>.<png|jpg>` beside it. Each file appears whole or not
 // at all (temporary + rename). Returns the paths written, the main file first. Throws UserError
-// naming the path on failure.
-std::vector<std::string> write_gltf(const Document& doc, const std::string& path);
+// naming the path on failure. `vet`, when given, is called with every path to be written before
+// any of them is opened; what it throws stops the write with nothing written.
+using PathVet = std::function<void(const std::string&)>;
+std::vector<std::string> write_gltf(const Document& doc, const std::string& path, const PathVet& vet = {});
 
 }  // namespace cg::gltf

@@ -44,14 +44,9 @@ bool file_exists(const std::string& path, void*) {
 }
 std::string expand_path(const std::string& path, void*) { return path; }
 bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
-  std::error_code ec;
-  const auto size = fs::file_size(path, ec);
-  if (ec || size > kMaxExternalBytes) {
-    if (err) *err = ec ? ec.message() : "larger than 2 GiB";
-    return false;
-  }
   try {
-    const std::string bytes = read_file(path);
+    // Regular files only, refused from their size past the limit (cg/input_file.hpp).
+    const std::string bytes = read_file(path, kMaxExternalBytes, "glTF buffer or image");
     out->assign(bytes.begin(), bytes.end());
     return true;
   } catch (const UserError& e) {
@@ -435,7 +430,7 @@ class Importer {
     const tinygltf::Image& image = m_.images[static_cast<std::size_t>(source)];
     Texture t;
     t.name = name_ + " image " + std::to_string(source);
-    t.image = decode_image(image.image, t.name);
+    t.image = cg::decode_image(image.image, t.name);
     out_.textures.push_back(std::move(t));
     const int mine = static_cast<int>(out_.textures.size() - 1);
     images_.emplace(source, mine);

@@ -2,17 +2,15 @@
 #include "cg/import.hpp"
 
 #include <cstring>
-#include <filesystem>
 
 #include "cg/error.hpp"
+#include "cg/input_file.hpp"
 #include "cg/text.hpp"
 #include "import_parts.hpp"
 
 namespace cg::import {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 // Largest model file read: the glTF reader's limit (it counts bytes in 32 bits), for all.
 constexpr std::uint64_t kMaxFileBytes = 0x7fffffffu;
@@ -52,12 +50,8 @@ Model parse_model(std::span<const std::uint8_t> bytes, Format format, const std:
 }
 
 Model read_model(const std::string& path, Format format) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw UserError(SourcePos{path, 0}, "cannot read (is it a folder?)");
-  const auto size = fs::file_size(path, ec);
-  if (!ec && size > kMaxFileBytes)
-    throw UserError(SourcePos{path, 0}, "larger than 2 GiB, the most a model file may be");
-  const std::string text = read_file(path);  // names the path when it cannot
+  // Regular files only, refused from their size past the limit (cg/input_file.hpp).
+  const std::string text = read_file(path, kMaxFileBytes, "model file");
   return parse_model(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), format, path);
 }
 

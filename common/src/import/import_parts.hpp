@@ -11,9 +11,8 @@ namespace cg::import::detail {
 // Throws UserError naming the file: "name: why".
 [[noreturn]] void fail(const std::string& name, const std::string& why);
 
-// Decodes a PNG or JPEG held in memory, refusing images past kMaxImageSide a side before
-// decoding (so a lying header cannot ask for gigabytes).
-Image decode_image(std::span<const std::uint8_t> bytes, const std::string& name);
+// Images held in memory are decoded by cg::decode_image (cg/image.hpp): the same header checks
+// and decoder as texture files.
 
 // Collects triangles into one part per material, keeping the file's order within each part.
 class PartBuilder {
