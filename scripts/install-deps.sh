@@ -21,9 +21,11 @@ packages=(
   libtinygltf-dev                           # reading glTF models (<model file="x.glb">)
   libassimp-dev                             # reading PLY, STL and OBJ-with-materials models
   ffmpeg                                    # frames of the staff's test_3_1.mp4 (report/make-figures.sh)
+  chromium                                  # the browser test of the web viewer (tests/browser)
 )
-# node and npm run the Khronos glTF-Validator in the tests (tests/gltf_validator). A node already
-# installed (from any source, which may bundle its own npm) is kept.
+# node and npm run the Khronos glTF-Validator in the tests (tests/gltf_validator), install three.js
+# for the web viewer (web/, scripts/serve-web.sh) and drive Chromium in the browser test. A node
+# already installed (from any source, which may bundle its own npm) is kept.
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   packages+=(nodejs npm)
 fi

@@ -78,3 +78,22 @@ target_compile_definitions(gltf_tests PRIVATE CG_GENERATOR_EXE="$<TARGET_FILE:ge
 add_dependencies(gltf_tests generator engine example_models)
 gtest_discover_tests(gltf_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS gltf FIXTURES_REQUIRED gltf_validator TIMEOUT 600)
+
+# The web viewer (web/) in headless Chromium, each screenshot compared with the engine's frame of
+# the same scene, time and size. The fixture installs three.js and puppeteer-core from their lock
+# files (npm ci, into the build folder); the suite runs as one test, as it shares one browser.
+add_test(NAME browser_install
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/install.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(browser_install PROPERTIES FIXTURES_SETUP browser LABELS browser)
+add_executable(browser_tests browser/browser_test.cpp)
+target_link_libraries(browser_tests PRIVATE cg_test_fixtures GTest::gtest_main)
+target_compile_definitions(browser_tests PRIVATE CG_GENERATOR_EXE="$<TARGET_FILE:generator>"
+  CG_ENGINE_EXE="$<TARGET_FILE:engine>")
+add_dependencies(browser_tests generator engine example_models)
+add_test(NAME browser COMMAND browser_tests)
+set_tests_properties(browser PROPERTIES LABELS browser FIXTURES_REQUIRED browser TIMEOUT 900)
+# The web viewer's own logic in node (URL parameters, the static server); skips without node.
+add_test(NAME web_unit
+  COMMAND sh -c "command -v node >/dev/null || { echo 'node is not installed'; exit 77; }; exec node --test \"$0/params.test.mjs\" \"$0/serve.test.mjs\""
+          ${PROJECT_SOURCE_DIR}/web/test)
+set_tests_properties(web_unit PROPERTIES LABELS web SKIP_RETURN_CODE 77)

@@ -139,6 +139,20 @@ FillScore fill_score(const Image& ours, const Image& theirs, int threshold) {
   return s;
 }
 
+double differing_share(const Image& ours, const Image& theirs, int tolerance, int threshold) {
+  if (ours.width != theirs.width || ours.height != theirs.height) return 1.0;
+  const auto a = drawn_mask(ours, threshold), b = drawn_mask(theirs, threshold);
+  long both = 0, differing = 0;
+  for (std::size_t p = 0; p < a.size(); ++p) {
+    if (!a[p] || !b[p]) continue;
+    ++both;
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(ours.pixels[p * 4 + c] - theirs.pixels[p * 4 + c]));
+    if (worst > tolerance) ++differing;
+  }
+  return both ? static_cast<double>(differing) / static_cast<double>(both) : 0.0;
+}
+
 double block_colour_difference(const Image& ours, const Image& theirs, int block, int threshold) {
   if (ours.width != theirs.width || ours.height != theirs.height || block < 1) return 0.0;
   const auto a = drawn_mask(ours, threshold), b = drawn_mask(theirs, threshold);

@@ -48,6 +48,11 @@ struct FillScore {
 };
 FillScore fill_score(const Image& ours, const Image& theirs, int threshold = 12);
 
+// Of the pixels drawn in both images (as fill_score counts them), the share whose colour differs
+// by more than `tolerance` (0..255) in some channel: a wrong colour or a small shift of one model
+// over another shows here even where the mean over the whole picture hardly moves.
+double differing_share(const Image& ours, const Image& theirs, int tolerance, int threshold = 12);
+
 // For textured pictures, where two renders of one texture differ pixel by pixel with the
 // sub-pixel phase of their sampling however alike they look:
 //  - block_colour_difference: the mean absolute channel difference (0..255) of the two images'
