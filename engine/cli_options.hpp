@@ -3,7 +3,7 @@
 //   engine SCENE.xml                                  the interactive window
 //   engine SCENE.xml --headless --output out.png      one frame offscreen
 //     [--time T] [--size WxH] [--frames N --fps F] [--wireframe] [--axes] [--curves]
-//     [--no-lighting] [--no-textures] [--no-cull] [--mipmaps]
+//     [--no-lighting] [--no-textures] [--no-cull] [--no-frustum-culling] [--mipmaps]
 //   engine SCENE.xml [--no-ui] [--script FILE]        the window without its panel / scripted
 //   engine SCENE.xml --export out.glb [--export-cycle S]   the scene as glTF 2.0
 #include <stdexcept>

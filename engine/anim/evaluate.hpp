@@ -1,11 +1,13 @@
 #pragma once
 // The scene at time t: a pure function. The same (scene, t) always gives the same frame, whatever
 // was evaluated before, so the window, the headless renderer and the tests agree.
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "anim/path_frames.hpp"
+#include "cg/bulk_memory.hpp"
 #include "scene/scene.hpp"
 
 namespace cg::anim {
@@ -26,9 +28,10 @@ struct PathInstance {
   const scene::TimedTranslate* path = nullptr;
 };
 
+// Lists of one frame, rewritten every frame: kept out of the brk heap (cg::MappedAllocator).
 struct Frame {
-  std::vector<DrawItem> items;
-  std::vector<PathInstance> paths;
+  MappedVector<DrawItem> items;
+  MappedVector<PathInstance> paths;
 };
 
 // The matrix of one transform at time t (seconds). Timed parts reduce t modulo their period in
@@ -47,7 +50,7 @@ class Animator {
   void evaluate(double t, Frame& out);
   // After evaluate(t, ...): the world matrix of every group at that t, indexed as scene.groups
   // (a group's models are drawn with it; its children start from it).
-  const std::vector<glm::mat4>& group_world() const { return group_world_; }
+  const MappedVector<glm::mat4>& group_world() const { return group_world_; }
 
  private:
   struct Step {
@@ -57,9 +60,12 @@ class Animator {
     int frames = -1;                           // an aligned path's index into path_frames_
   };
   const scene::Scene& scene_;
-  std::vector<std::vector<Step>> steps_;  // per group
-  std::vector<PathFrames> path_frames_;   // one per aligned path, integrated once
-  std::vector<glm::mat4> group_world_;
+  MappedVector<Step> steps_;             // every group's, in group order
+  std::vector<std::uint32_t> first_step_;  // group g's steps are [first_step_[g], first_step_[g + 1])
+  std::vector<PathFrames> path_frames_;  // one per aligned path, integrated once
+  MappedVector<glm::mat4> group_world_;
+  std::size_t model_count_ = 0;  // what one frame holds: evaluate() reserves it
+  std::size_t path_count_ = 0;
 };
 
 // The same as Animator(scene).evaluate(t, out), for one-off evaluations.

@@ -219,7 +219,7 @@ void Panel::view_section(PanelInput& in) {
       {"wireframe", "wireframe (m)", &o.wireframe},         {"axes", "axes (x)", &o.axes},
       {"paths", "paths (k)", &o.curves},                    {"back-face culling", "cull back faces (b)", &o.cull_back_faces},
       {"lighting", "lighting (l)", &o.lighting},            {"textures", "textures (t)", &o.textures},
-      {"frustum culling", "frustum culling", &o.frustum_culling},
+      {"frustum culling", "frustum culling (g)", &o.frustum_culling},
   };
   int column = 0;
   for (const Switch& s : switches) {
