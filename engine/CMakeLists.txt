@@ -33,6 +33,10 @@ add_library(cg_engine_core STATIC
   cull/frustum.cpp
   output/png_sequence.cpp
   output/background_sink.cpp
+  # videos (--output NAME.mp4/.webm/.gif) through ffmpeg, and the progress line of long runs
+  output/video_format.cpp
+  output/video_sink.cpp
+  output/progress_line.cpp
 )
 target_include_directories(cg_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cg_engine_core PUBLIC cg_common PRIVATE tinyxml2::tinyxml2 stb cg_import)

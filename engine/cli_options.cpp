@@ -73,7 +73,8 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
   if (!o.export_path.empty() && !gltf::is_gltf_path(o.export_path))
     throw ArgumentError("--export needs a FILE.glb or FILE.gltf, got " + quoted(o.export_path));
   if (wants_cycle && o.export_path.empty()) throw ArgumentError("--export-cycle is for --export");
-  if (o.headless && o.output.empty()) throw ArgumentError("--headless needs --output FILE.png");
+  if (o.headless && o.output.empty())
+    throw ArgumentError("--headless needs --output FILE.png (or a video: FILE.mp4, FILE.webm, FILE.gif)");
   if (!o.headless && !o.output.empty()) throw ArgumentError("--output is for --headless");
   if (!o.headless && (wants_frames || wants_fps))
     throw ArgumentError("--frames and --fps are for --headless");
@@ -94,6 +95,8 @@ std::string engine_usage() {
   return "usage: engine SCENE.xml [options]\n"
          "  without --headless: opens a window (press h for the keys)\n"
          "  --headless --output FILE.png   render offscreen to PNG (no display needed)\n"
+         "  --headless --output FILE.mp4   ... as one video: .mp4 (H.264), .webm (VP9) or .gif,\n"
+         "                    encoded by ffmpeg as the frames are drawn (no PNGs left)\n"
          "  --time T          scene time in seconds of the (first) frame (default 0)\n"
          "  --size WxH        image size (default: the scene's <window>, else 800x800)\n"
          "  --frames N        render N frames, FILE_0000.png ... (default 1)\n"

@@ -20,7 +20,8 @@ struct EngineOptions {
   bool version = false;
 
   bool headless = false;
-  std::string output;  // PNG path; with --frames N > 1, frame k goes to <stem>_<kkkk><ext>
+  std::string output;  // PNG path; with --frames N > 1, frame k goes to <stem>_<kkkk><ext>;
+                       // a .mp4, .webm or .gif name: all frames as one video (output/video_sink.hpp)
   double time = 0.0;   // seconds; the first frame's time
   int width = 0;       // 0: the scene's <window> size
   int height = 0;

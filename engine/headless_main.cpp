@@ -4,8 +4,11 @@
 #include <memory>
 
 #include "cg/error.hpp"
+#include "cg/text.hpp"
 #include "output/background_sink.hpp"
 #include "output/png_sequence.hpp"
+#include "output/progress_line.hpp"
+#include "output/video_sink.hpp"
 #include "platform/headless_renderer.hpp"
 
 namespace cg::engine {
@@ -20,15 +23,46 @@ int run_headless(const scene::Scene& scene, const EngineOptions& options) {
                         std::to_string(platform::kMaxHeadlessSide) + " a side); pass --size WxH");
   platform::HeadlessRenderer renderer(scene, width, height);
   for (const std::string& w : renderer.renderer().warnings()) std::fprintf(stderr, "%s\n", w.c_str());
-  // Frames are encoded and written on another thread while the next one is drawn.
-  output::BackgroundSink sink(std::make_unique<output::PngSequence>(
-      [&](int k) { return frame_path(options.output, k, options.frames); }));
+  // Frames are encoded and written on another thread while the next one is drawn: PNG files, or
+  // one video (NAME.mp4/.webm/.gif) encoded by ffmpeg as they come.
+  const auto video_kind = output::video_kind_of(options.output);
+  std::unique_ptr<output::FrameSink> inner;
+  output::VideoSink* video = nullptr;
+  if (video_kind == output::VideoKind::kGif) {
+    const double bytes = 4.0 * width * height * options.frames;  // ffmpeg keeps every frame for the palette
+    if (bytes > 1024.0 * 1024 * 1024)
+      std::fprintf(stderr, "engine: warning: %s: a GIF's palette is made from all its frames, so ffmpeg will hold "
+                           "about %s in memory; an .mp4 or .webm does not\n",
+                   options.output.c_str(), human_bytes(bytes).c_str());
+  }
+  if (video_kind) {
+    auto v = std::make_unique<output::VideoSink>(options.output, *video_kind, width, height, options.fps);
+    video = v.get();
+    inner = std::move(v);
+  } else {
+    inner = std::make_unique<output::PngSequence>([&](int k) { return frame_path(options.output, k, options.frames); });
+  }
+  output::BackgroundSink sink(std::move(inner));
+  output::ProgressLine progress(stderr, options.frames);
   for (int k = 0; k < options.frames; ++k) {
     Image frame = sink.spare();
     renderer.render_into(options.time + k / options.fps, options.render, frame);
     sink.write(k, std::move(frame));
+    progress.update(k + 1);
   }
   sink.finish();
+  progress.clear();
+  if (video) {
+    const output::VideoSize encoded = output::encoded_size(*video_kind, width, height);
+    std::string size = std::to_string(width) + "x" + std::to_string(height);
+    if (encoded.width != width || encoded.height != height)
+      size += " padded to " + std::to_string(encoded.width) + "x" + std::to_string(encoded.height);
+    std::printf("wrote %s (%s, %s, %d frame%s at %g fps, t=%g..%g s, %s)\n", options.output.c_str(),
+                output::video_description(*video_kind), size.c_str(), options.frames, options.frames == 1 ? "" : "s",
+                options.fps, options.time, options.time + (options.frames - 1) / options.fps,
+                human_bytes(static_cast<double>(video->bytes())).c_str());
+    return 0;
+  }
   for (int k = 0; k < options.frames; ++k)
     if (options.frames <= 3 || k == 0 || k == options.frames - 1)
       std::printf("wrote %s (%dx%d, t=%g s)\n", frame_path(options.output, k, options.frames).c_str(), width,

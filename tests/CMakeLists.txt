@@ -31,6 +31,8 @@ target_compile_definitions(cli_tests PRIVATE
   CG_ENGINE_EXE="$<$<TARGET_EXISTS:engine>:$<TARGET_FILE:engine>>")
 add_dependencies(cli_tests generator)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+# The video tests (cli/video_cli_test.cpp) make models and compare decoded frames.
+target_link_libraries(cli_tests PRIVATE cg_test_fixtures)
 
 # Golden-image tests: render scenes of the project's own through OSMesa and compare with the
 # reviewed PNGs in tests/golden/. Re-bless (after looking at the new images): CG_BLESS=1 ctest -L golden

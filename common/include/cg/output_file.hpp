@@ -33,6 +33,10 @@ class OutputFile {
   void commit();
   std::uint64_t bytes_written() const { return written_ + used_; }
   const std::string& path() const { return path_; }
+  // The open file's descriptor, for another program that writes the content itself (the
+  // engine's ffmpeg opens /dev/fd/N): such bytes and put()'s must not be mixed. commit() still
+  // puts the file in place, and destruction without it still removes it.
+  int descriptor() const { return file_ ? fileno(file_) : -1; }
 
  private:
   void flush();

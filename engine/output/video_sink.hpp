@@ -1,0 +1,67 @@
+#pragma once
+// A FrameSink that encodes the frames as one video file (--output NAME.mp4 / .webm / .gif,
+// output/video_format.hpp) by piping them, as they are drawn, to Debian's `ffmpeg` program.
+//
+// Contract, beyond FrameSink's:
+//  - no frame is ever stored as an image file: the raw pixels go down ffmpeg's standard input;
+//  - the video appears whole or not at all: ffmpeg writes into the temporary of a cg::OutputFile
+//    (through /dev/fd/3, so it never learns the temporary's name and cannot re-create it once
+//    removed), which finish() renames into place only after ffmpeg exited with success. A failure
+//    (ffmpeg missing, refusing its input, dying), a sink destroyed unfinished, or SIGINT, SIGTERM
+//    or SIGHUP (OutputFile's handlers) leaves no file behind;
+//  - a missing ffmpeg is one error naming the output, raised by the constructor, before any
+//    frame is drawn.
+// Writing to a dead ffmpeg gives EPIPE, not SIGPIPE: the process ignores SIGPIPE once a video
+// sink exists (when it had the default action).
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "output/frame_sink.hpp"
+#include "output/video_format.hpp"
+
+namespace cg {
+class OutputFile;
+}
+
+namespace cg::output {
+
+class VideoSink final : public FrameSink {
+ public:
+  // Starts ffmpeg. Throws UserError naming `path` when it cannot.
+  VideoSink(const std::string& path, VideoKind kind, int width, int height, double fps);
+  ~VideoSink() override;
+  VideoSink(const VideoSink&) = delete;
+  VideoSink& operator=(const VideoSink&) = delete;
+
+  void write(int index, Image&& frame) override;
+  // Ends ffmpeg's input, waits for it, and puts the file in place.
+  void finish() override;
+  Image spare() override { return std::move(last_); }
+
+  // After finish(): the file's size in bytes.
+  std::uint64_t bytes() const { return bytes_; }
+
+ private:
+  // Throws "<what> after N frames: ffmpeg: <its last error line, or how it ended>"; the
+  // temporary is removed first.
+  [[noreturn]] void fail(const std::string& what, int status);
+  [[noreturn]] void stop_and_fail(const std::string& what);  // ends ffmpeg's input, waits, fails
+  int wait_for_ffmpeg();  // its exit status (128 + signal when killed)
+  std::string ffmpeg_message() const;
+
+  std::string path_;
+  int width_, height_;
+  std::unique_ptr<OutputFile> out_;
+  int pid_ = -1;
+  int stdin_fd_ = -1;
+  int stderr_fd_ = -1;  // an unnamed temporary file holding what ffmpeg says
+  int frames_ = 0;
+  std::uint64_t bytes_ = 0;
+  Image last_;
+};
+
+// The full path of `program` on $PATH, or "" when it is not there (or not executable).
+std::string find_program(const std::string& program);
+
+}  // namespace cg::output
