@@ -20,7 +20,7 @@ packages=(
   nlohmann-json3-dev                        # glTF JSON (export and import)
   libtinygltf-dev                           # reading glTF models (<model file="x.glb">)
   libassimp-dev                             # reading PLY, STL and OBJ-with-materials models
-  ffmpeg                                    # frames of the staff's test_3_1.mp4 (report/make-figures.sh)
+  ffmpeg                                    # videos (engine --output NAME.mp4); test_3_1.mp4's frames (report/)
   libfmt-dev                                # Dragonbox: shortest float text in model files
   libspng-dev                               # fast PNG writing (headless frames, screenshots)
   chromium                                  # the browser test of the web viewer (tests/browser)

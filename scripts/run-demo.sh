@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: builds everything, generates the models, and shows the solar system demo:
-# in a window where there is a display, otherwise as PNG frames rendered headlessly; and writes
-# it as out/solar.glb (DEMO_EXPORT=0 skips that).
+# in a window where there is a display, otherwise rendered headlessly as out/solar.mp4 (PNG
+# frames in DEMO_OUTPUT=FOLDER, or where ffmpeg is missing); and writes it as out/solar.glb
+# (DEMO_EXPORT=0 skips that).
 # Extra arguments go to the engine (e.g. --size 1280x720).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,9 +21,21 @@ if [ -n "${DISPLAY:-}" ] && "$build/engine/engine" --check-display 2>/dev/null; 
   exec "$build/engine/engine" "$scene" "$@"
 fi
 frames=${DEMO_FRAMES:-100}
+seconds=$(awk "BEGIN { print $frames / 25 }")
+if command -v ffmpeg >/dev/null; then
+  # One video of the run (the engine pipes the frames to ffmpeg); DEMO_OUTPUT=FOLDER for PNGs.
+  video=$root/out/solar.mp4
+  if [ -z "${DEMO_OUTPUT:-}" ]; then
+    mkdir -p "$root/out"
+    echo "run-demo: no display here; rendering $frames frames ($seconds s of the scene) headlessly as a video"
+    "$build/engine/engine" "$scene" --headless --frames "$frames" --fps 25 --time 0 --curves --output "$video" "$@"
+    echo "run-demo: play $video, or open the scene in a browser: scripts/serve-web.sh"
+    exit 0
+  fi
+fi
 out=${DEMO_OUTPUT:-$root/out/demo}
 mkdir -p "$out"
-echo "run-demo: no display here; rendering $frames frames ($(awk "BEGIN { print $frames / 25 }") s of the scene) headlessly"
+echo "run-demo: no display here; rendering $frames frames ($seconds s of the scene) headlessly"
 "$build/engine/engine" "$scene" --headless --frames "$frames" --fps 25 --time 0 \
   --curves --output "$out/solar.png" "$@"
 echo "run-demo: frames are in $out (solar_0000.png ... solar_$(printf %04d $((frames - 1))).png)"
