@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -62,10 +63,17 @@ class Video : public ::testing::Test {
     scene_ = cg::test::copy_golden_scene("animated", dir_);
   }
   cg::test::ProcessResult engine(std::vector<std::string> args, std::vector<std::string> env = {}) {
-    args.insert(args.begin(), {CG_ENGINE_EXE, scene_, "--headless"});
+    return engine_on(scene_, std::move(args), std::move(env));
+  }
+  cg::test::ProcessResult engine_on(const std::string& scene, std::vector<std::string> args,
+                                    std::vector<std::string> env = {}) {
+    args.insert(args.begin(), {CG_ENGINE_EXE, scene, "--headless"});
     env.push_back("DISPLAY=");
     return run_process(args, dir_, env);
   }
+  // A video already there from an earlier run, which a failed run must leave as it was.
+  void write_old_video(const std::string& name) { std::ofstream(dir_ + "/" + name) << "the old video\n"; }
+  std::string content(const std::string& name) { return cg::read_file(dir_ + "/" + name); }
   // ffprobe's "key=value" lines for the first video stream: codec, pixel format, size, frames.
   std::string probe(const std::string& file) {
     const auto r = run_process({"/usr/bin/env", "ffprobe", "-v", "error", "-select_streams", "v:0", "-count_frames",
@@ -215,6 +223,78 @@ TEST_F(Video, ffmpeg_killed_is_named_as_such) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("ffmpeg: killed by signal 9"), std::string::npos) << r.err;
   EXPECT_EQ(new_files(), std::vector<std::string>{});
+}
+
+TEST_F(Video, a_bad_scene_is_one_error_and_an_existing_video_stays_as_it_was) {
+  std::ofstream(dir_ + "/missing-model.xml") << "<world>\n<group>\n<models><model file=\"nope.3d\"/></models>\n"
+                                                "</group>\n</world>\n";
+  std::ofstream(dir_ + "/broken.xml") << "<world>\n<group>\n";
+  write_old_video("out.mp4");
+  remember_files();
+  for (const char* scene : {"missing-model.xml", "broken.xml"}) {
+    const auto r = engine_on(scene, {"--output", "out.mp4", "--frames", "5", "--size", "64x64"});
+    EXPECT_EQ(r.exit_code, 1) << scene;
+    EXPECT_EQ(r.err.rfind(std::string("engine: ") + scene + ":", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(content("out.mp4"), "the old video\n") << scene;
+    EXPECT_EQ(new_files(), std::vector<std::string>{}) << scene;
+  }
+}
+
+// Whatever stops the encoding, a video already at the name is replaced only by a whole one.
+TEST_F(Video, a_failed_encoding_leaves_an_existing_video_as_it_was) {
+  write_old_video("out.mp4");
+  write_old_video("out.gif");
+  const std::string empty = dir_ + "/empty-bin";
+  fs::create_directories(empty);
+  const std::string failing = fake_ffmpeg("head -c 50000 >/dev/null; echo 'fake-ffmpeg: Invalid argument' >&2; exit 1");
+  remember_files();
+  const auto missing = engine({"--output", "out.mp4", "--frames", "5", "--size", "64x64"}, {"PATH=" + empty});
+  EXPECT_EQ(missing.exit_code, 1);
+  const auto failed = engine({"--output", "out.gif", "--frames", "20", "--size", "64x64"}, {failing});
+  EXPECT_EQ(failed.exit_code, 1);
+  EXPECT_NE(failed.err.find("ffmpeg: fake-ffmpeg: Invalid argument"), std::string::npos) << failed.err;
+  EXPECT_EQ(content("out.mp4"), "the old video\n");
+  EXPECT_EQ(content("out.gif"), "the old video\n");
+  EXPECT_EQ(new_files(), std::vector<std::string>{});
+  // And a whole one does replace it.
+  ASSERT_EQ(engine({"--output", "out.mp4", "--frames", "5", "--size", "64x64"}).exit_code, 0);
+  EXPECT_NE(probe("out.mp4").find("codec_name=h264\n"), std::string::npos);
+}
+
+// A signal in the middle of a long video: the engine ends as the signal says, no video and no
+// temporary are left (the temporary's name is removed by OutputFile's handlers; ffmpeg, writing
+// through a descriptor, never knew it), and a video already at the name is untouched. SIGTERM
+// goes to the engine alone (as `kill PID` does: ffmpeg then sees its input end); SIGINT to the
+// whole process group, ffmpeg too (as Ctrl-C on a terminal does).
+TEST_F(Video, a_signal_midway_leaves_no_video_and_no_temporary) {
+  struct Case {
+    const char* signal;
+    const char* target;  // the engine's pid, or its process group
+    int status;
+  };
+  for (const Case& c : {Case{"TERM", "$pid", 128 + SIGTERM}, Case{"INT", "-$pid", 128 + SIGINT}}) {
+    SCOPED_TRACE(c.signal);
+    write_old_video("long.mp4");
+    remember_files();
+    // Waits (at most 20 s) for the temporary to appear and then 0.5 s of frames, signals, and
+    // prints the engine's status once ffmpeg (in the engine's process group) is gone too.
+    const std::string script = std::string("set -m\n") + CG_ENGINE_EXE + " " + scene_ +
+                               " --headless --output long.mp4 --frames 100000 --size 320x240 &\n"
+                               "pid=$!\n"
+                               "i=0; until ls -A | grep -q tmp; do i=$((i+1)); [ $i -gt 400 ] && break; sleep 0.05; done\n"
+                               "sleep 0.5\n"
+                               "kill -" + c.signal + " -- " + c.target + "\n"
+                               "wait $pid; status=$?\n"
+                               "i=0; while pgrep -g $pid >/dev/null; do\n"
+                               "  i=$((i+1)); [ $i -gt 200 ] && break; sleep 0.05; done\n"
+                               "echo status=$status\n";
+    const auto r = run_process({"/bin/bash", "-c", script}, dir_, {"DISPLAY="});
+    EXPECT_NE(r.out.find("status=" + std::to_string(c.status) + "\n"), std::string::npos) << r.out << r.err;
+    EXPECT_EQ(content("long.mp4"), "the old video\n");
+    EXPECT_EQ(new_files(), std::vector<std::string>{}) << "no video, no temporary";
+  }
 }
 
 // The progress line: on a terminal (script(1) gives the engine one) for a run longer than a

@@ -1,7 +1,9 @@
 #pragma once
 // Buffered output to a file that appears only when complete: data goes to a temporary file beside
 // the target, and commit() renames it into place. Destroyed without commit(), the temporary is
-// removed, so a failed run never leaves a half-written output.
+// removed, so a failed run never leaves a half-written output. SIGTERM, SIGINT and SIGHUP remove
+// every temporary still open, then end the process as the signal would have (handlers installed
+// with the first output, except for a signal started ignored or already handled).
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -51,6 +53,7 @@ class OutputFile {
   std::size_t used_ = 0;
   std::uint64_t written_ = 0;
   bool failed_ = false;
+  int cleanup_slot_ = -1;  // this temporary's entry for the signal handlers
 };
 
 }  // namespace cg
