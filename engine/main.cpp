@@ -14,6 +14,7 @@
 #include "export_main.hpp"
 #include "headless_main.hpp"
 #include "output/output_names.hpp"
+#include "output/video_format.hpp"
 #include "platform/display_check.hpp"
 #include "scene/scene.hpp"
 
@@ -29,8 +30,10 @@ void print_error(const std::string& message) { std::fprintf(stderr, "engine: %s\
 void check_frame_outputs(const cg::scene::Scene& scene, const EngineOptions& options) {
   if (!options.headless) return;
   const cg::engine::RunInputs inputs(scene, options.script);
-  for (int k = 0; k < options.frames; ++k) {
-    const std::string path = cg::engine::frame_path(options.output, k, options.frames);
+  // A video is one file, whatever the number of frames.
+  const int files = cg::output::video_kind_of(options.output) ? 1 : options.frames;
+  for (int k = 0; k < files; ++k) {
+    const std::string path = cg::engine::frame_path(options.output, k, files);
     const std::string input = inputs.input_named(path);
     if (!input.empty())
       throw ArgumentError("--output " + cg::shown_path(path) + " is " + input + " of this run; an output never "

@@ -12,6 +12,10 @@ namespace {
 
 constexpr std::array kFormats{
     OutputFormat{".png", "PNG image"},
+    // All the frames as one video, encoded by ffmpeg (output/video_sink.hpp).
+    OutputFormat{".mp4", "H.264 video"},
+    OutputFormat{".webm", "VP9 video"},
+    OutputFormat{".gif", "GIF animation"},
 };
 
 std::string extension_of(std::string_view path) {
@@ -41,7 +45,8 @@ bool written_in_place(const std::string& path) {
 std::string output_name_problem(const std::string& path) {
   if (written_in_place(path) || output_format_of(path)) return {};
   std::string known;
-  for (const OutputFormat& f : kFormats) known += (known.empty() ? "" : ", ") + std::string(f.extension);
+  for (std::size_t i = 0; i < kFormats.size(); ++i)
+    known += (i == 0 ? "" : i + 1 == kFormats.size() ? " or " : ", ") + std::string(kFormats[i].extension);
   const std::string ext = extension_of(path);
   return (ext.empty() ? "has no extension" : "ends in " + quoted(ext)) + "; the engine writes " + known +
          " files (name it FILE" + std::string(kFormats.front().extension) + ")";

@@ -130,9 +130,10 @@ TEST(ScriptLimits, steps_no_window_can_give_are_refused_at_their_line) {
 TEST_F(SceneLimits, output_names_need_a_known_extension_unless_they_are_a_device_or_a_fifo) {
   EXPECT_EQ(cg::engine::output_name_problem("f.png"), "");
   EXPECT_EQ(cg::engine::output_name_problem("dir.v2/F.PNG"), "");
-  EXPECT_EQ(cg::engine::output_name_problem("scene.xml"), "ends in \".xml\"; the engine writes .png files (name it FILE.png)");
-  EXPECT_EQ(cg::engine::output_name_problem("dir.v2/frame"), "has no extension; the engine writes .png files (name it FILE.png)");
-  EXPECT_EQ(cg::engine::output_name_problem("frame."), "has no extension; the engine writes .png files (name it FILE.png)");
+  EXPECT_EQ(cg::engine::output_name_problem("clip.MP4"), "") << "a video";
+  EXPECT_EQ(cg::engine::output_name_problem("scene.xml"), "ends in \".xml\"; the engine writes .png, .mp4, .webm or .gif files (name it FILE.png)");
+  EXPECT_EQ(cg::engine::output_name_problem("dir.v2/frame"), "has no extension; the engine writes .png, .mp4, .webm or .gif files (name it FILE.png)");
+  EXPECT_EQ(cg::engine::output_name_problem("frame."), "has no extension; the engine writes .png, .mp4, .webm or .gif files (name it FILE.png)");
   ASSERT_EQ(::mkfifo((dir_ + "/pipe").c_str(), 0600), 0);
   EXPECT_EQ(cg::engine::output_name_problem(dir_ + "/pipe"), "") << "a FIFO is written in place, whatever its name";
   ASSERT_FALSE(cg::engine::output_formats().empty());

@@ -48,6 +48,10 @@ class OutputFile {
   const std::string& path() const { return path_; }
   // True when the output is a device or FIFO written in place (no temporary, no rename).
   bool in_place() const { return in_place_; }
+  // The open file's descriptor, for another program that writes the content itself (the
+  // engine's ffmpeg opens /dev/fd/N): such bytes and put()'s must not be mixed. commit() still
+  // puts the file in place, and destruction without it still removes it.
+  int descriptor() const { return fd_; }
 
  private:
   void flush();
