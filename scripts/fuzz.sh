@@ -12,6 +12,7 @@
 # build-fuzz/corpus-run/<target>/ and reused by the next run. Reproduce one with
 #   build-fuzz/fuzz/<target> build-fuzz/crashes/<file>
 # and add it to tests/bad_inputs/. Exit status: 0 when no target found anything, 1 otherwise.
+# FUZZ_JOBS=N runs up to N targets at once (default 1: one after another), for long runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -30,27 +31,48 @@ ninja -C "$build" -j"${FUZZ_BUILD_JOBS:-2}" "${targets[@]}"
 mkdir -p "$build/crashes"
 # Leaks inside the libraries the project uses (not its own) are suppressed as in the test suite.
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/.ci/lsan.supp}
-found=0
-for t in "${targets[@]}"; do
+# Runs target $1, then prints its summary line (and what it found); returns 1 when it found something.
+fuzz_one() {
+  local t=$1 status=0
   mkdir -p "$build/corpus-run/$t"
-  log="$build/crashes/$t.log"
-  echo "== $t: ${seconds}s =="
-  status=0
+  local log="$build/crashes/$t.log"
   # -timeout: one input running longer than 10 s is a hang; -rss_limit_mb: so is exhausting memory.
   "$build/fuzz/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$build/crashes/$t-" "$build/corpus-run/$t" "$build/fuzz/corpus/$t" \
     >"$log" 2>&1 || status=$?
+  local execs edges last cov ft share
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   edges=$(sed -n 's/.*(\([0-9]*\) inline 8-bit counters).*/\1/p' "$log" | head -1)
   last=$(grep -E "^#[0-9]+.* cov: " "$log" | tail -1 || true)
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$last")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$last")
   share=$(awk -v c="${cov:-0}" -v e="${edges:-0}" 'BEGIN { if (e > 0) printf "%.1f%%", 100 * c / e; else print "?" }')
-  echo "$t: ${execs:-?} executions, exit $status, coverage ${cov:-?} of ${edges:-?} edges ($share), ${ft:-?} features," \
-    "corpus $(ls "$build/corpus-run/$t" | wc -l) inputs (log: $log)"
+  echo "$t: ${execs:-?} executions in ${seconds}s, exit $status, coverage ${cov:-?} of ${edges:-?} edges ($share)," \
+    "${ft:-?} features, corpus $(ls "$build/corpus-run/$t" | wc -l) inputs (log: $log)"
   if ((status != 0)); then
-    found=1
     grep -E "ERROR|SUMMARY|check failed|Test unit written" "$log" | head -20 || true
+    return 1
   fi
+}
+
+found=0
+jobs_max=${FUZZ_JOBS:-1}
+running=0
+for t in "${targets[@]}"; do
+  echo "== $t: ${seconds}s =="
+  if ((jobs_max <= 1)); then
+    fuzz_one "$t" || found=1
+    continue
+  fi
+  if ((running >= jobs_max)); then
+    wait -n || found=1
+    running=$((running - 1))
+  fi
+  fuzz_one "$t" &
+  running=$((running + 1))
+done
+while ((running > 0)); do
+  wait -n || found=1
+  running=$((running - 1))
 done
 exit $found
