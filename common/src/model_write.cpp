@@ -83,7 +83,9 @@ class VertexWriter {
     Seen& seen = seen_[place];
     const Seen* same = seen.text && seen.bits == bits ? &seen : also && also->text && also->bits == bits ? also : nullptr;
     if (same) {
-      std::memcpy(p, same->text, 16);  // a float's text is at most 15 characters
+      // A float's text is at most 15 characters; the 16 bytes may overlap (a normal copied from
+      // the position just before it), hence memmove.
+      std::memmove(p, same->text, 16);
       seen = *same;
       return p + same->length;
     }
