@@ -58,16 +58,39 @@ Frustum::Frustum(const glm::mat4& vp) {
   }
 }
 
+namespace {
+
+// Signed distances of c to the six planes.
+std::array<float, 6> distances(const std::array<glm::vec4, 6>& planes, const glm::vec3& c) {
+  std::array<float, 6> d;
+  for (std::size_t k = 0; k < 6; ++k) d[k] = planes[k].x * c.x + planes[k].y * c.y + planes[k].z * c.z + planes[k].w;
+  return d;
+}
+
+// Whether a sphere of `radius` at c, d its distances, lies wholly outside some plane. Written
+// so that NaN anywhere compares false: never outside.
+bool beyond_a_plane(const std::array<float, 6>& d, const glm::vec3& c, float radius) {
+  const float slack = kSlack * (radius + std::abs(c.x) + std::abs(c.y) + std::abs(c.z));
+  for (float distance : d)
+    if (distance < -(radius + slack)) return true;
+  return false;
+}
+
+}  // namespace
+
 bool Frustum::outside(const Sphere& sphere) const {
   if (sphere.empty()) return true;  // nothing to draw
-  const glm::vec3 c = sphere.centre;
-  const float slack = kSlack * (sphere.radius + std::abs(c.x) + std::abs(c.y) + std::abs(c.z));
-  for (const glm::vec4& p : planes_) {
-    const float distance = p.x * c.x + p.y * c.y + p.z * c.z + p.w;
-    // Written so that NaN anywhere compares false: never outside.
-    if (distance < -(sphere.radius + slack)) return true;
-  }
-  return false;
+  return beyond_a_plane(distances(planes_, sphere.centre), sphere.centre, sphere.radius);
+}
+
+bool Frustum::outside(const Sphere& local, const glm::mat4& world) const {
+  if (local.empty()) return true;
+  const glm::vec3 c = glm::vec3(world * glm::vec4(local.centre, 1.0f));  // as transformed() has it
+  const std::array<float, 6> d = distances(planes_, c);
+  // A centre inside (or on) every plane is inside, whatever the radius (>= 0, or NaN: never
+  // outside); only a centre outside some plane needs the radius, and its stretch bound.
+  if (!std::any_of(d.begin(), d.end(), [](float x) { return x < 0.0f; })) return false;
+  return beyond_a_plane(d, c, local.radius * stretch_bound(world) * (1.0f + kSlack));
 }
 
 }  // namespace cg::cull

@@ -42,6 +42,9 @@ class Frustum {
 
   // True when the whole sphere lies outside the volume; false when any part may be inside.
   bool outside(const Sphere& sphere) const;
+  // outside(transformed(local, world)), always the same answer, for the renderer's loop over
+  // every model: the stretch bound is computed only for a centre outside some plane.
+  bool outside(const Sphere& local, const glm::mat4& world) const;
 
   // Plane k as (normal, d), unit normal pointing inwards: inside where dot(n, p) + d >= 0.
   // Order: left, right, bottom, top, near, far.

@@ -132,7 +132,7 @@ FrameStats Renderer::draw_models(const anim::Frame& frame, const ViewSetup& view
   for (const anim::DrawItem& item : frame.items) {
     // Before any state is set, so the next drawn model still sets what it needs.
     if (options.frustum_culling &&
-        frustum.outside(cull::transformed(mesh_spheres_[item.mesh], item.world))) {
+        frustum.outside(mesh_spheres_[item.mesh], item.world)) {
       ++stats.models_culled;
       continue;
     }

@@ -106,4 +106,29 @@ TEST(Frustum, transformed_sphere_holds_every_transformed_vertex) {
   }
 }
 
+// The renderer's fused test gives the answer of transforming first and testing after, for spheres
+// in view, beside it, behind it, straddling planes, under random affine matrices, with non-finite
+// entries and empty spheres.
+TEST(Frustum, fused_test_answers_as_transform_then_test) {
+  const Frustum f(camera());
+  std::mt19937 engine(11);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  int outside = 0, inside = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(u(engine), u(engine), u(engine)) * 30.0f);
+    m = glm::rotate(m, u(engine) * 3.0f, glm::normalize(glm::vec3(u(engine), u(engine), u(engine)) + glm::vec3(0.01f)));
+    m = glm::scale(m, glm::vec3(0.05f + 3 * std::abs(u(engine)), 0.05f + 3 * std::abs(u(engine)), 0.05f + 3 * std::abs(u(engine))));
+    if (trial % 7 == 0) m[1][0] += u(engine);  // shear
+    Sphere local{glm::vec3(u(engine), u(engine), u(engine)) * 2.0f, 4.0f * std::abs(u(engine))};
+    if (trial % 101 == 0) local = Sphere{};
+    if (trial % 103 == 0) m[trial % 4][trial % 3] = NAN;
+    if (trial % 107 == 0) local.radius = INFINITY;
+    const bool expected = f.outside(cg::cull::transformed(local, m));
+    ASSERT_EQ(f.outside(local, m), expected) << "trial " << trial;
+    (expected ? outside : inside) += 1;
+  }
+  EXPECT_GT(outside, 2000) << "the trials cover both answers";
+  EXPECT_GT(inside, 2000);
+}
+
 }  // namespace
