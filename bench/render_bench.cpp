@@ -9,11 +9,15 @@
 // a bare program that draws the same buffers with raw GL calls and no engine in between (the
 // floor), alternately, `rounds` pairs; each process takes the median of its frames. Printed:
 // the median of the pairs' engine/bare ratios with their spread, and each side's medians.
-// Part 2, frustum culling: the belt and the demo in one engine process each, frames drawn
-// alternately with culling on and off (same camera, same t); the median of the pairs' ratios.
+// Part 2, frustum culling: the belt, the demo and models5000 in one process each, frames drawn
+// in turn with the engine's culling on and off (same camera, same t); for the flat scenes (not
+// the demo) also the engine looking away from everything, the bare program drawing only what the
+// engine's culling keeps, and an empty frame: what culling can reach on this rasteriser, beside
+// what it does reach. Medians of the rounds' ratios, with their spread.
 // Frames are 800x800 through OSMesa (llvmpipe).
 // Usage: bench_render_bench [rounds]            (default 5)
 //        bench_render_bench CASE engine|bare|culling   (one child run; prints one RESULT line)
+//        bench_render_bench CASE culled   (only frames with culling on: the run to profile)
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,7 +29,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <memory>
+#include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -37,6 +44,7 @@
 #include "platform/headless_renderer.hpp"
 #include "primitives/primitives.hpp"
 #include "render/gl.hpp"
+#include "cull/frustum.hpp"
 #include "render/view_setup.hpp"
 #include "scene/scene.hpp"
 #include "tools/machine_info.hpp"
@@ -53,6 +61,9 @@ int frames_for(const std::string& name) {
   if (name == "tri4m") return 15;
   return 30;
 }
+
+// Rounds of the culling runs (each round draws every variant once).
+int culling_rounds(const std::string& name) { return name == "belt100k" ? 11 : 30; }
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -138,10 +149,22 @@ std::string prepare(const std::string& name, const std::string& dir, const std::
   return scene;
 }
 
+// A median with the smallest and largest value.
+struct Spread {
+  double median = 0, lo = 0, hi = 0;
+};
+
+Spread spread_of(const std::vector<double>& v) {
+  return {median(v), *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
+}
+
 struct Result {
   double load_s = 0, frame_ms = 0, peak_mib = 0;
-  double culled_ms = 0, ratio = 0, ratio_lo = 0, ratio_hi = 0;  // culling runs only
   std::size_t triangles = 0, drawn = 0, culled = 0;
+  // Culling runs only: frame medians (ms) and ratios over the full engine frame of each round.
+  double culled_ms = 0, away_ms = 0, kept_ms = 0, empty_ms = 0;
+  Spread on_off, away_off, kept_off, empty_off, on_kept;
+  std::size_t away_drawn = 0, bare_drawn = 0;  // 0 for bare_drawn: not a flat scene, no bare runs
 };
 
 // Through the engine: load_scene + HeadlessRenderer, culling off (the bare program culls nothing).
@@ -166,120 +189,235 @@ Result run_engine(const std::string& scene_path, int frames) {
   return r;
 }
 
-// Through the engine, frames alternately with frustum culling on and off.
-Result run_culling(const std::string& scene_path, int frames) {
+// Through the engine with culling on, only: the frames to profile (perf record ... CASE culled).
+Result run_culled(const std::string& scene_path, int frames) {
   Result r;
   const auto t0 = Clock::now();
   const cg::scene::Scene scene = cg::scene::load_scene(scene_path);
   cg::platform::HeadlessRenderer renderer(scene, kSize, kSize);
-  cg::render::RenderOptions on, off;
-  off.frustum_culling = false;
-  renderer.draw_only(0.0, on);
-  renderer.draw_only(0.0, off);
+  const cg::render::RenderOptions options;
+  renderer.draw_only(0.0, options);
   r.load_s = seconds_since(t0);
-  std::vector<double> with, without, ratio;
+  std::vector<double> times;
   for (int i = 0; i < frames; ++i) {
-    const double t = 0.04 * i;
-    auto t1 = Clock::now();
-    renderer.draw_only(t, on);
-    with.push_back(seconds_since(t1) * 1000);
-    r.drawn = renderer.last_stats().models_drawn, r.culled = renderer.last_stats().models_culled;
-    r.triangles = renderer.last_stats().triangles;
-    t1 = Clock::now();
-    renderer.draw_only(t, off);
-    without.push_back(seconds_since(t1) * 1000);
-    ratio.push_back(with.back() / without.back());
+    const auto t = Clock::now();
+    renderer.draw_only(0.04 * i, options);
+    times.push_back(seconds_since(t) * 1000);
   }
-  r.culled_ms = median(with);
-  r.frame_ms = median(without);
-  r.ratio = median(ratio);
-  r.ratio_lo = *std::min_element(ratio.begin(), ratio.end());
-  r.ratio_hi = *std::max_element(ratio.begin(), ratio.end());
+  r.culled_ms = median(times);
+  r.drawn = renderer.last_stats().models_drawn, r.culled = renderer.last_stats().models_culled;
+  r.triangles = renderer.last_stats().triangles;
   return r;
 }
 
-// The floor: the same meshes and matrices, drawn with raw GL calls in one loop.
-Result run_bare(const std::string& scene_path, int frames) {
-  Result r;
-  const auto t0 = Clock::now();
-  const cg::scene::Scene scene = cg::scene::load_scene(scene_path);
-  auto context = cg::platform::make_headless_context(kSize, kSize);
-  struct Buffers {
-    GLuint vbo, ibo;
-    GLsizei count;
+// The floor: the same meshes and matrices drawn with raw GL calls in one loop, no engine in
+// between. Needs a current context; every case's groups hang flat under the root (a group's own
+// static transforms are its world matrix), which flat() checks.
+class BareDrawer {
+ public:
+  struct Item {
+    glm::mat4 world;
+    std::size_t mesh;
   };
-  std::vector<Buffers> buffers;
-  for (const auto& m : scene.meshes) {
-    Buffers b{};
-    glGenBuffers(1, &b.vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.mesh.vertices.size() * sizeof(cg::Vertex)),
-                 m.mesh.vertices.data(), GL_STATIC_DRAW);
-    glGenBuffers(1, &b.ibo);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.mesh.indices.size() * 4),
-                 m.mesh.indices.data(), GL_STATIC_DRAW);
-    b.count = static_cast<GLsizei>(m.mesh.indices.size());
-    buffers.push_back(b);
+
+  static bool flat(const cg::scene::Scene& scene) {
+    for (const auto& g : scene.groups) {
+      if (g.parent > 0 || (g.parent == 0 && !scene.groups[0].transforms.empty())) return false;
+      for (const auto& t : g.transforms)
+        if (std::holds_alternative<cg::scene::TimedRotate>(t.op) ||
+            std::holds_alternative<cg::scene::TimedTranslate>(t.op))
+          return false;
+    }
+    return true;
   }
-  // Every case's groups hang flat under the root: a group's own transforms are its world matrix.
-  std::vector<std::pair<glm::mat4, std::size_t>> items;
-  for (const auto& g : scene.groups) {
-    glm::mat4 m(1.0f);
-    for (const auto& t : g.transforms)
-      if (const auto* tr = std::get_if<cg::scene::Translate>(&t.op)) m = glm::translate(m, tr->offset);
-      else if (const auto* sc = std::get_if<cg::scene::Scale>(&t.op)) m = glm::scale(m, sc->factors);
-      else if (const auto* ro = std::get_if<cg::scene::Rotate>(&t.op))
-        m = glm::rotate(m, glm::radians(ro->angle_degrees), ro->axis);
-    for (const auto& model : g.models) {
-      items.emplace_back(m, model.mesh);
-      r.triangles += scene.meshes[model.mesh].mesh.triangle_count();
+
+  explicit BareDrawer(const cg::scene::Scene& scene) {
+    for (const auto& m : scene.meshes) {
+      Buffers b{};
+      glGenBuffers(1, &b.vbo);
+      glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.mesh.vertices.size() * sizeof(cg::Vertex)),
+                   m.mesh.vertices.data(), GL_STATIC_DRAW);
+      glGenBuffers(1, &b.ibo);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.mesh.indices.size() * 4),
+                   m.mesh.indices.data(), GL_STATIC_DRAW);
+      b.count = static_cast<GLsizei>(m.mesh.indices.size());
+      buffers_.push_back(b);
+    }
+    for (const auto& g : scene.groups) {
+      glm::mat4 m(1.0f);
+      for (const auto& t : g.transforms)
+        if (const auto* tr = std::get_if<cg::scene::Translate>(&t.op)) m = glm::translate(m, tr->offset);
+        else if (const auto* sc = std::get_if<cg::scene::Scale>(&t.op)) m = glm::scale(m, sc->factors);
+        else if (const auto* ro = std::get_if<cg::scene::Rotate>(&t.op))
+          m = glm::rotate(m, glm::radians(ro->angle_degrees), ro->axis);
+      for (const auto& model : g.models) {
+        items_.push_back({m, model.mesh});
+        triangles_ += scene.meshes[model.mesh].mesh.triangle_count();
+      }
     }
   }
-  r.drawn = items.size();
-  const auto view = cg::render::view_from_camera(scene.camera, kSize, kSize);
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);
-  glEnable(GL_LIGHTING);
-  glEnable(GL_LIGHT0);
-  glEnable(GL_NORMALIZE);
-  const float dir[4] = {0.4f, 1.0f, 0.6f, 0.0f};
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_NORMAL_ARRAY);
-  glEnableClientState(GL_TEXTURE_COORD_ARRAY);  // the same vertex arrays the engine feeds
-  auto frame = [&] {
-    glViewport(0, 0, kSize, kSize);
+
+  const std::vector<Item>& items() const { return items_; }
+  std::size_t triangles() const { return triangles_; }
+
+  // One frame of `items`, finished. Sets all the state it needs, so that it can alternate with
+  // the engine's frames in one context.
+  void draw(const cg::render::ViewSetup& view, const std::vector<Item>& items) const {
+    glViewport(0, 0, view.width, view.height);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_NORMALIZE);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);  // the same vertex arrays the engine feeds
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixf(glm::value_ptr(view.projection));
     glMatrixMode(GL_MODELVIEW);
     glLoadMatrixf(glm::value_ptr(view.view));
+    const float dir[4] = {0.4f, 1.0f, 0.6f, 0.0f};
     glLightfv(GL_LIGHT0, GL_POSITION, dir);
     std::size_t bound = static_cast<std::size_t>(-1);
     for (const auto& [m, mesh] : items) {
       glLoadMatrixf(glm::value_ptr(view.view * m));
       if (mesh != bound) {
-        glBindBuffer(GL_ARRAY_BUFFER, buffers[mesh].vbo);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[mesh].ibo);
+        glBindBuffer(GL_ARRAY_BUFFER, buffers_[mesh].vbo);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers_[mesh].ibo);
         glVertexPointer(3, GL_FLOAT, sizeof(cg::Vertex), nullptr);
         glNormalPointer(GL_FLOAT, sizeof(cg::Vertex), reinterpret_cast<const void*>(12));
         glTexCoordPointer(2, GL_FLOAT, sizeof(cg::Vertex), reinterpret_cast<const void*>(24));
         bound = mesh;
       }
-      glDrawElements(GL_TRIANGLES, buffers[mesh].count, GL_UNSIGNED_INT, nullptr);
+      glDrawElements(GL_TRIANGLES, buffers_[mesh].count, GL_UNSIGNED_INT, nullptr);
     }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     glFinish();
+  }
+
+ private:
+  struct Buffers {
+    GLuint vbo, ibo;
+    GLsizei count;
   };
-  frame();
+  std::vector<Buffers> buffers_;
+  std::vector<Item> items_;
+  std::size_t triangles_ = 0;
+};
+
+Result run_bare(const std::string& scene_path, int frames) {
+  Result r;
+  const auto t0 = Clock::now();
+  const cg::scene::Scene scene = cg::scene::load_scene(scene_path);
+  auto context = cg::platform::make_headless_context(kSize, kSize);
+  const BareDrawer bare(scene);
+  r.triangles = bare.triangles();
+  r.drawn = bare.items().size();
+  const auto view = cg::render::view_from_camera(scene.camera, kSize, kSize);
+  bare.draw(view, bare.items());
   r.load_s = seconds_since(t0);
   std::vector<double> times;
   for (int i = 0; i < frames; ++i) {
     const auto t = Clock::now();
-    frame();
+    bare.draw(view, bare.items());
     times.push_back(seconds_since(t) * 1000);
   }
   r.frame_ms = median(times);
   return r;
+}
+
+// Through the engine, frames in turn with frustum culling on and off; where the scene is flat,
+// also the engine with the camera moved away from everything (culling on: the per-model work and
+// the clear, nothing drawn), the bare program drawing only what the engine's culling keeps, and
+// the bare program drawing nothing (clear and finish: an empty frame). One round: all in turn,
+// the same t; every ratio is over the round's full engine frame (culling off).
+Result run_culling(const std::string& scene_path, int rounds) {
+  Result r;
+  const auto t0 = Clock::now();
+  const cg::scene::Scene scene = cg::scene::load_scene(scene_path);
+  auto context = cg::platform::make_headless_context(kSize, kSize);
+  cg::render::Renderer renderer(scene);
+  cg::anim::Animator animator(scene);
+  cg::anim::Frame frame;
+  cg::render::RenderOptions on, off;
+  off.frustum_culling = false;
+  const auto view = cg::render::view_from_camera(scene.camera, kSize, kSize);
+  cg::scene::Camera away_camera = scene.camera;
+  const glm::vec3 up_and_away(0.0f, 4.0f * away_camera.far_plane + 1000.0f, 0.0f);
+  away_camera.position += up_and_away, away_camera.look_at += up_and_away;
+  const auto away = cg::render::view_from_camera(away_camera, kSize, kSize);
+  cg::render::FrameStats stats;
+  // As HeadlessRenderer::draw_only does it.
+  auto engine = [&](double t, const cg::render::ViewSetup& v, const cg::render::RenderOptions& o) {
+    const auto t1 = Clock::now();
+    animator.evaluate(t, frame);
+    stats = renderer.draw(frame, v, o);
+    glFinish();
+    return seconds_since(t1) * 1000;
+  };
+  std::unique_ptr<BareDrawer> bare;
+  std::vector<BareDrawer::Item> kept;
+  const std::vector<BareDrawer::Item> nothing;
+  auto bare_frame = [&](const std::vector<BareDrawer::Item>& items) {
+    const auto t1 = Clock::now();
+    bare->draw(view, items);
+    return seconds_since(t1) * 1000;
+  };
+  engine(0.0, view, on);
+  engine(0.0, view, off);
+  if (BareDrawer::flat(scene)) {
+    bare = std::make_unique<BareDrawer>(scene);
+    const cg::cull::Frustum frustum(view.projection * view.view);
+    for (const BareDrawer::Item& item : bare->items())
+      if (!frustum.outside(cg::cull::bounding_sphere(scene.meshes[item.mesh].mesh), item.world)) kept.push_back(item);
+    r.bare_drawn = kept.size();
+    engine(0.0, away, on);
+    r.away_drawn = stats.models_drawn;
+    bare_frame(kept);
+    bare_frame(nothing);
+  }
+  r.load_s = seconds_since(t0);
+  std::vector<double> with, without, away_ms, kept_ms, empty_ms;
+  std::vector<double> on_off, away_off, kept_off, empty_off, on_kept;
+  for (int i = 0; i < rounds; ++i) {
+    const double t = 0.04 * i;
+    with.push_back(engine(t, view, on));
+    r.drawn = stats.models_drawn, r.culled = stats.models_culled, r.triangles = stats.triangles;
+    without.push_back(engine(t, view, off));
+    on_off.push_back(with.back() / without.back());
+    if (!bare) continue;
+    away_ms.push_back(engine(t, away, on));
+    kept_ms.push_back(bare_frame(kept));
+    empty_ms.push_back(bare_frame(nothing));
+    away_off.push_back(away_ms.back() / without.back());
+    kept_off.push_back(kept_ms.back() / without.back());
+    empty_off.push_back(empty_ms.back() / without.back());
+    on_kept.push_back(with.back() / kept_ms.back());
+  }
+  r.culled_ms = median(with);
+  r.frame_ms = median(without);
+  r.on_off = spread_of(on_off);
+  if (bare) {
+    r.away_ms = median(away_ms), r.kept_ms = median(kept_ms), r.empty_ms = median(empty_ms);
+    r.away_off = spread_of(away_off), r.kept_off = spread_of(kept_off), r.empty_off = spread_of(empty_off);
+    r.on_kept = spread_of(on_kept);
+  }
+  return r;
+}
+
+// The fields a child's RESULT line carries, in its order: every number, then every count.
+std::vector<double*> numbers(Result& r) {
+  std::vector<double*> v = {&r.load_s, &r.frame_ms, &r.peak_mib, &r.culled_ms, &r.away_ms, &r.kept_ms, &r.empty_ms};
+  for (Spread* s : {&r.on_off, &r.away_off, &r.kept_off, &r.empty_off, &r.on_kept})
+    v.insert(v.end(), {&s->median, &s->lo, &s->hi});
+  return v;
+}
+std::vector<std::size_t*> counts(Result& r) {
+  return {&r.triangles, &r.drawn, &r.culled, &r.away_drawn, &r.bare_drawn};
 }
 
 // A child's run: one RESULT line on stdout.
@@ -298,12 +436,17 @@ int run_case(const std::string& name, const std::string& mode, const std::string
     dir = scratch();
     scene = prepare(name, dir, source_dir);
   }
-  const int frames = frames_for(name);
+  const int frames = mode == "culling" ? culling_rounds(name) : frames_for(name);
   const Result r = mode == "bare"      ? run_bare(scene, frames)
                    : mode == "culling" ? run_culling(scene, frames)
+                   : mode == "culled"  ? run_culled(scene, 5 * frames)
                                        : run_engine(scene, frames);
-  std::printf("RESULT %.4f %.4f %.2f %.4f %.4f %.4f %.4f %zu %zu %zu\n", r.load_s, r.frame_ms, peak_rss_mib(),
-              r.culled_ms, r.ratio, r.ratio_lo, r.ratio_hi, r.triangles, r.drawn, r.culled);
+  Result out = r;
+  out.peak_mib = peak_rss_mib();
+  std::printf("RESULT");
+  for (const double* x : numbers(out)) std::printf(" %.6g", *x);
+  for (const std::size_t* n : counts(out)) std::printf(" %zu", *n);
+  std::printf("\n");
   if (name != "demo") fs::remove_all(dir);
   return 0;
 }
@@ -316,18 +459,29 @@ bool child(const char* exe, const std::string& name, const std::string& mode, Re
   char line[512];
   bool ok = false;
   while (std::fgets(line, sizeof line, p))
-    if (std::strncmp(line, "RESULT ", 7) == 0)
-      ok = std::sscanf(line + 7, "%lf %lf %lf %lf %lf %lf %lf %zu %zu %zu", &r.load_s, &r.frame_ms, &r.peak_mib,
-                       &r.culled_ms, &r.ratio, &r.ratio_lo, &r.ratio_hi, &r.triangles, &r.drawn, &r.culled) == 10;
+    if (std::strncmp(line, "RESULT ", 7) == 0) {
+      std::istringstream in(line + 7);
+      for (double* x : numbers(r)) in >> *x;
+      for (std::size_t* n : counts(r)) in >> *n;
+      ok = !in.fail();
+    }
   pclose(p);
   return ok;
 }
 
-std::string spread(const std::vector<double>& v) {
+std::string text(const Spread& s) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2f (%.2f-%.2f)", median(v), *std::min_element(v.begin(), v.end()),
-                *std::max_element(v.begin(), v.end()));
+  std::snprintf(buf, sizeof buf, "%.2f (%.2f-%.2f)", s.median, s.lo, s.hi);
   return buf;
+}
+
+std::string spread(const std::vector<double>& v) { return text(spread_of(v)); }
+
+// A ratio cell with the frame time it stands for.
+std::string cell(const Spread& s, double ms) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "; %.1f ms", ms);
+  return text(s) + buf;
 }
 
 }  // namespace
@@ -360,19 +514,33 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
 
-  std::printf("\nFrustum culling, frames alternately with culling on and off in one engine process (the "
-              "same camera and t), %s:\n\n",
-              "the culled frame's time over the full frame's");
-  std::printf("| case | models drawn | models culled | frame ms, culling on | frame ms, off | on / off (median, "
-              "min-max) |\n|---|---|---|---|---|---|\n");
+  std::printf("\nFrustum culling, one engine process a case, %s. In each round, in turn at the same t: the "
+              "engine with culling on, then off (the full frame); for the flat scenes then the engine with the "
+              "camera moved away from everything (culling on: its per-model work and the clear, nothing drawn), "
+              "the bare program drawing only the models the engine's culling keeps (the best culling can give "
+              "with a draw call a model), and the bare program drawing nothing (clear and finish: the empty "
+              "frame). Every ratio is over the same round's full engine frame: median of the rounds (min-max); "
+              "ms: median frame.\n\n",
+              "frames 800x800 through OSMesa");
+  std::printf("| case | rounds | models drawn / culled | full frame ms | culling on / full | nothing in view / full | "
+              "bare, kept models / full | empty frame / full | culling on / bare kept |\n"
+              "|---|---|---|---|---|---|---|---|---|\n");
   for (const char* name : {"belt100k", "demo", "models5000"}) {
     Result c;
     if (!child(argv[0], name, "culling", c)) {
-      std::printf("| %s | skipped: build the example models first | | | | |\n", name);
+      std::printf("| %s | skipped: build the example models first | | | | | | | |\n", name);
       continue;
     }
-    std::printf("| %s | %zu | %zu | %.1f | %.1f | %.2f (%.2f-%.2f) |\n", name, c.drawn, c.culled, c.culled_ms,
-                c.frame_ms, c.ratio, c.ratio_lo, c.ratio_hi);
+    std::string away = "not flat: not run", kept = away, empty = away, over = away;
+    if (c.bare_drawn > 0) {
+      away = cell(c.away_off, c.away_ms) + (c.away_drawn ? " (" + std::to_string(c.away_drawn) + " drawn)" : "");
+      kept = cell(c.kept_off, c.kept_ms) + " (" + std::to_string(c.bare_drawn) + " drawn)";
+      empty = cell(c.empty_off, c.empty_ms);
+      over = text(c.on_kept);
+    }
+    std::printf("| %s | %d | %zu / %zu | %.1f | %s | %s | %s | %s | %s |\n", name, culling_rounds(name), c.drawn,
+                c.culled, c.frame_ms, cell(c.on_off, c.culled_ms).c_str(), away.c_str(), kept.c_str(),
+                empty.c_str(), over.c_str());
     std::fflush(stdout);
   }
   std::printf("\nload average %s before, %s after; %s\n", load_before.c_str(), cg::bench::load_average().c_str(),
