@@ -471,7 +471,8 @@ bool child(const char* exe, const std::string& name, const std::string& mode, Re
 
 std::string text(const Spread& s) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2f (%.2f-%.2f)", s.median, s.lo, s.hi);
+  // Three digits for small ratios (an empty frame's), two otherwise.
+  std::snprintf(buf, sizeof buf, s.median < 0.1 ? "%.3f (%.3f-%.3f)" : "%.2f (%.2f-%.2f)", s.median, s.lo, s.hi);
   return buf;
 }
 
