@@ -164,7 +164,7 @@ struct Result {
   // Culling runs only: frame medians (ms) and ratios over the full engine frame of each round.
   double culled_ms = 0, away_ms = 0, kept_ms = 0, empty_ms = 0;
   Spread on_off, away_off, kept_off, empty_off, on_kept;
-  std::size_t away_drawn = 0, bare_drawn = 0;  // 0 for bare_drawn: not a flat scene, no bare runs
+  std::size_t flat = 0, away_drawn = 0, bare_drawn = 0;  // flat 0: no bare runs (the ratios above unset)
 };
 
 // Through the engine: load_scene + HeadlessRenderer, culling off (the bare program culls nothing).
@@ -371,6 +371,7 @@ Result run_culling(const std::string& scene_path, int rounds) {
   engine(0.0, view, off);
   if (BareDrawer::flat(scene)) {
     bare = std::make_unique<BareDrawer>(scene);
+    r.flat = 1;
     const cg::cull::Frustum frustum(view.projection * view.view);
     for (const BareDrawer::Item& item : bare->items())
       if (!frustum.outside(cg::cull::bounding_sphere(scene.meshes[item.mesh].mesh), item.world)) kept.push_back(item);
@@ -417,7 +418,7 @@ std::vector<double*> numbers(Result& r) {
   return v;
 }
 std::vector<std::size_t*> counts(Result& r) {
-  return {&r.triangles, &r.drawn, &r.culled, &r.away_drawn, &r.bare_drawn};
+  return {&r.triangles, &r.drawn, &r.culled, &r.flat, &r.away_drawn, &r.bare_drawn};
 }
 
 // A child's run: one RESULT line on stdout.
@@ -533,7 +534,7 @@ int main(int argc, char** argv) {
       continue;
     }
     std::string away = "not flat: not run", kept = away, empty = away, over = away;
-    if (c.bare_drawn > 0) {
+    if (c.flat) {
       away = cell(c.away_off, c.away_ms) + (c.away_drawn ? " (" + std::to_string(c.away_drawn) + " drawn)" : "");
       kept = cell(c.kept_off, c.kept_ms) + " (" + std::to_string(c.bare_drawn) + " drawn)";
       empty = cell(c.empty_off, c.empty_ms);
