@@ -12,8 +12,8 @@
 // Part 2, frustum culling: the belt, the demo and models5000 in one process each, frames drawn
 // in turn with the engine's culling on and off (same camera, same t); for the flat scenes (not
 // the demo) also the engine looking away from everything, the bare program drawing only what the
-// engine's culling keeps, and an empty frame: what culling can reach on this rasteriser, beside
-// what it does reach. Medians of the rounds' ratios, with their spread.
+// engine's culling keeps (one draw call each, and merged into one buffer and one call), and an
+// empty frame: what culling can reach on this rasteriser, beside what it does reach. Medians of the rounds' ratios, with their spread.
 // Frames are 800x800 through OSMesa (llvmpipe).
 // Usage: bench_render_bench [rounds]            (default 5)
 //        bench_render_bench CASE engine|bare|culling   (one child run; prints one RESULT line)
@@ -162,8 +162,8 @@ struct Result {
   double load_s = 0, frame_ms = 0, peak_mib = 0;
   std::size_t triangles = 0, drawn = 0, culled = 0;
   // Culling runs only: frame medians (ms) and ratios over the full engine frame of each round.
-  double culled_ms = 0, away_ms = 0, kept_ms = 0, empty_ms = 0;
-  Spread on_off, away_off, kept_off, empty_off, on_kept;
+  double culled_ms = 0, away_ms = 0, kept_ms = 0, merged_ms = 0, empty_ms = 0;
+  Spread on_off, away_off, kept_off, merged_off, empty_off, on_kept;
   std::size_t flat = 0, away_drawn = 0, bare_drawn = 0;  // flat 0: no bare runs (the ratios above unset)
 };
 
@@ -232,19 +232,7 @@ class BareDrawer {
   }
 
   explicit BareDrawer(const cg::scene::Scene& scene) {
-    for (const auto& m : scene.meshes) {
-      Buffers b{};
-      glGenBuffers(1, &b.vbo);
-      glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.mesh.vertices.size() * sizeof(cg::Vertex)),
-                   m.mesh.vertices.data(), GL_STATIC_DRAW);
-      glGenBuffers(1, &b.ibo);
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo);
-      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.mesh.indices.size() * 4),
-                   m.mesh.indices.data(), GL_STATIC_DRAW);
-      b.count = static_cast<GLsizei>(m.mesh.indices.size());
-      buffers_.push_back(b);
-    }
+    for (const auto& m : scene.meshes) buffers_.push_back(upload(m.mesh.vertices, m.mesh.indices));
     for (const auto& g : scene.groups) {
       glm::mat4 m(1.0f);
       for (const auto& t : g.transforms)
@@ -257,6 +245,26 @@ class BareDrawer {
         triangles_ += scene.meshes[model.mesh].mesh.triangle_count();
       }
     }
+  }
+
+  // A new mesh: the meshes of `items` moved into world space (normals by the inverse transpose)
+  // and joined into one buffer pair; the item that draws it, in one draw call.
+  Item merge(const cg::scene::Scene& scene, const std::vector<Item>& items) {
+    std::vector<cg::Vertex> vertices;
+    std::vector<std::uint32_t> indices;
+    for (const Item& item : items) {
+      const cg::Mesh& mesh = scene.meshes[item.mesh].mesh;
+      const auto base = static_cast<std::uint32_t>(vertices.size());
+      const glm::mat3 normals = glm::transpose(glm::inverse(glm::mat3(item.world)));
+      for (cg::Vertex v : mesh.vertices) {
+        v.position = glm::vec3(item.world * glm::vec4(v.position, 1.0f));
+        v.normal = normals * v.normal;
+        vertices.push_back(v);
+      }
+      for (std::uint32_t i : mesh.indices) indices.push_back(base + i);
+    }
+    buffers_.push_back(upload(vertices, indices));
+    return {glm::mat4(1.0f), buffers_.size() - 1};
   }
 
   const std::vector<Item>& items() const { return items_; }
@@ -304,6 +312,20 @@ class BareDrawer {
     GLuint vbo, ibo;
     GLsizei count;
   };
+  static Buffers upload(const std::vector<cg::Vertex>& vertices, const std::vector<std::uint32_t>& indices) {
+    Buffers b{};
+    glGenBuffers(1, &b.vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(cg::Vertex)), vertices.data(),
+                 GL_STATIC_DRAW);
+    glGenBuffers(1, &b.ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                 indices.data(), GL_STATIC_DRAW);
+    b.count = static_cast<GLsizei>(indices.size());
+    return b;
+  }
+
   std::vector<Buffers> buffers_;
   std::vector<Item> items_;
   std::size_t triangles_ = 0;
@@ -332,9 +354,10 @@ Result run_bare(const std::string& scene_path, int frames) {
 
 // Through the engine, frames in turn with frustum culling on and off; where the scene is flat,
 // also the engine with the camera moved away from everything (culling on: the per-model work and
-// the clear, nothing drawn), the bare program drawing only what the engine's culling keeps, and
-// the bare program drawing nothing (clear and finish: an empty frame). One round: all in turn,
-// the same t; every ratio is over the round's full engine frame (culling off).
+// the clear, nothing drawn), the bare program drawing only what the engine's culling keeps, the
+// same merged into one world-space buffer (one draw call), and the bare program drawing nothing
+// (clear and finish: an empty frame). One round: all in turn, the same t; every ratio is over the
+// round's full engine frame (culling off).
 Result run_culling(const std::string& scene_path, int rounds) {
   Result r;
   const auto t0 = Clock::now();
@@ -360,7 +383,7 @@ Result run_culling(const std::string& scene_path, int rounds) {
     return seconds_since(t1) * 1000;
   };
   std::unique_ptr<BareDrawer> bare;
-  std::vector<BareDrawer::Item> kept;
+  std::vector<BareDrawer::Item> kept, merged;
   const std::vector<BareDrawer::Item> nothing;
   auto bare_frame = [&](const std::vector<BareDrawer::Item>& items) {
     const auto t1 = Clock::now();
@@ -376,14 +399,16 @@ Result run_culling(const std::string& scene_path, int rounds) {
     for (const BareDrawer::Item& item : bare->items())
       if (!frustum.outside(cg::cull::bounding_sphere(scene.meshes[item.mesh].mesh), item.world)) kept.push_back(item);
     r.bare_drawn = kept.size();
+    merged.push_back(bare->merge(scene, kept));
     engine(0.0, away, on);
     r.away_drawn = stats.models_drawn;
     bare_frame(kept);
+    bare_frame(merged);
     bare_frame(nothing);
   }
   r.load_s = seconds_since(t0);
-  std::vector<double> with, without, away_ms, kept_ms, empty_ms;
-  std::vector<double> on_off, away_off, kept_off, empty_off, on_kept;
+  std::vector<double> with, without, away_ms, kept_ms, merged_ms, empty_ms;
+  std::vector<double> on_off, away_off, kept_off, merged_off, empty_off, on_kept;
   for (int i = 0; i < rounds; ++i) {
     const double t = 0.04 * i;
     with.push_back(engine(t, view, on));
@@ -393,9 +418,11 @@ Result run_culling(const std::string& scene_path, int rounds) {
     if (!bare) continue;
     away_ms.push_back(engine(t, away, on));
     kept_ms.push_back(bare_frame(kept));
+    merged_ms.push_back(bare_frame(merged));
     empty_ms.push_back(bare_frame(nothing));
     away_off.push_back(away_ms.back() / without.back());
     kept_off.push_back(kept_ms.back() / without.back());
+    merged_off.push_back(merged_ms.back() / without.back());
     empty_off.push_back(empty_ms.back() / without.back());
     on_kept.push_back(with.back() / kept_ms.back());
   }
@@ -403,8 +430,10 @@ Result run_culling(const std::string& scene_path, int rounds) {
   r.frame_ms = median(without);
   r.on_off = spread_of(on_off);
   if (bare) {
-    r.away_ms = median(away_ms), r.kept_ms = median(kept_ms), r.empty_ms = median(empty_ms);
-    r.away_off = spread_of(away_off), r.kept_off = spread_of(kept_off), r.empty_off = spread_of(empty_off);
+    r.away_ms = median(away_ms), r.kept_ms = median(kept_ms), r.merged_ms = median(merged_ms);
+    r.empty_ms = median(empty_ms);
+    r.away_off = spread_of(away_off), r.kept_off = spread_of(kept_off), r.merged_off = spread_of(merged_off);
+    r.empty_off = spread_of(empty_off);
     r.on_kept = spread_of(on_kept);
   }
   return r;
@@ -412,8 +441,9 @@ Result run_culling(const std::string& scene_path, int rounds) {
 
 // The fields a child's RESULT line carries, in its order: every number, then every count.
 std::vector<double*> numbers(Result& r) {
-  std::vector<double*> v = {&r.load_s, &r.frame_ms, &r.peak_mib, &r.culled_ms, &r.away_ms, &r.kept_ms, &r.empty_ms};
-  for (Spread* s : {&r.on_off, &r.away_off, &r.kept_off, &r.empty_off, &r.on_kept})
+  std::vector<double*> v = {&r.load_s,  &r.frame_ms, &r.peak_mib,  &r.culled_ms,
+                            &r.away_ms, &r.kept_ms,  &r.merged_ms, &r.empty_ms};
+  for (Spread* s : {&r.on_off, &r.away_off, &r.kept_off, &r.merged_off, &r.empty_off, &r.on_kept})
     v.insert(v.end(), {&s->median, &s->lo, &s->hi});
   return v;
 }
@@ -520,29 +550,31 @@ int main(int argc, char** argv) {
               "engine with culling on, then off (the full frame); for the flat scenes then the engine with the "
               "camera moved away from everything (culling on: its per-model work and the clear, nothing drawn), "
               "the bare program drawing only the models the engine's culling keeps (the best culling can give "
-              "with a draw call a model), and the bare program drawing nothing (clear and finish: the empty "
-              "frame). Every ratio is over the same round's full engine frame: median of the rounds (min-max); "
+              "with a draw call a model), the same models moved into world space and merged into one buffer "
+              "drawn in one call (what merging static models could give), and the bare program drawing nothing "
+              "(clear and finish: the empty frame). Every ratio is over the same round's full engine frame: median of the rounds (min-max); "
               "ms: median frame.\n\n",
               "frames 800x800 through OSMesa");
   std::printf("| case | rounds | models drawn / culled | full frame ms | culling on / full | nothing in view / full | "
-              "bare, kept models / full | empty frame / full | culling on / bare kept |\n"
-              "|---|---|---|---|---|---|---|---|---|\n");
+              "bare, kept models / full | bare, kept merged / full | empty frame / full | culling on / bare kept "
+              "|\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const char* name : {"belt100k", "demo", "models5000"}) {
     Result c;
     if (!child(argv[0], name, "culling", c)) {
-      std::printf("| %s | skipped: build the example models first | | | | | | | |\n", name);
+      std::printf("| %s | skipped: build the example models first | | | | | | | | |\n", name);
       continue;
     }
-    std::string away = "not flat: not run", kept = away, empty = away, over = away;
+    std::string away = "not flat: not run", kept = away, merged = away, empty = away, over = away;
     if (c.flat) {
       away = cell(c.away_off, c.away_ms) + (c.away_drawn ? " (" + std::to_string(c.away_drawn) + " drawn)" : "");
       kept = cell(c.kept_off, c.kept_ms) + " (" + std::to_string(c.bare_drawn) + " drawn)";
+      merged = cell(c.merged_off, c.merged_ms);
       empty = cell(c.empty_off, c.empty_ms);
       over = text(c.on_kept);
     }
-    std::printf("| %s | %d | %zu / %zu | %.1f | %s | %s | %s | %s | %s |\n", name, culling_rounds(name), c.drawn,
-                c.culled, c.frame_ms, cell(c.on_off, c.culled_ms).c_str(), away.c_str(), kept.c_str(),
-                empty.c_str(), over.c_str());
+    std::printf("| %s | %d | %zu / %zu | %.1f | %s | %s | %s | %s | %s | %s |\n", name, culling_rounds(name),
+                c.drawn, c.culled, c.frame_ms, cell(c.on_off, c.culled_ms).c_str(), away.c_str(), kept.c_str(),
+                merged.c_str(), empty.c_str(), over.c_str());
     std::fflush(stdout);
   }
   std::printf("\nload average %s before, %s after; %s\n", load_before.c_str(), cg::bench::load_average().c_str(),
