@@ -22,6 +22,7 @@
 #include "cg/image.hpp"
 #include "cg/text.hpp"
 #include "support/image_compare.hpp"
+#include "support/model_fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
 
@@ -150,11 +151,7 @@ class Browser : public ::testing::Test {
                       30.0, true, true});
     if (cg::test::official_available()) {
       const std::string official = cg::test::official_dir();
-      const std::vector<std::vector<std::string>> models = {
-          {"cone", "1", "2", "4", "3", "cone_1_2_4_3.3d"}, {"sphere", "1", "10", "10", "sphere_1_10_10.3d"},
-          {"sphere", "1", "8", "8", "sphere_1_8_8.3d"},     {"box", "2", "3", "box_2_3.3d"},
-          {"plane", "2", "3", "plane_2_3.3d"}, {"patch", official + "/phase_3/teapot.patch", "10", "bezier_10.3d"}};
-      for (const auto& m : models) {
+      for (const auto& m : cg::test::staff_model_commands(official)) {
         std::vector<std::string> argv = {CG_GENERATOR_EXE};
         argv.insert(argv.end(), m.begin(), m.end());
         run_ok(argv, dir);

@@ -15,6 +15,7 @@
 #include "platform/headless_renderer.hpp"
 #include "scene/scene.hpp"
 #include "support/image_compare.hpp"
+#include "support/model_fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
 
@@ -49,30 +50,14 @@ constexpr double kMaxMeanColourDifferenceTextured = 18.0;
 constexpr double kMaxBlockColourDifferenceTextured = 7.0;
 constexpr double kMinDetailRatioTextured = 0.85, kMaxDetailRatioTextured = 1.2;
 
-struct Generated {
-  const char* file;
-  std::vector<std::string> args;
-};
-
-// official/README.md's table (the teapot uses the staff's own patch file).
-std::vector<Generated> models(const std::string& official) {
-  return {{"cone_1_2_4_3.3d", {"cone", "1", "2", "4", "3"}},
-          {"sphere_1_10_10.3d", {"sphere", "1", "10", "10"}},
-          {"sphere_1_8_8.3d", {"sphere", "1", "8", "8"}},
-          {"box_2_3.3d", {"box", "2", "3"}},
-          {"plane_2_3.3d", {"plane", "2", "3"}},
-          {"bezier_10.3d", {"patch", official + "/phase_3/teapot.patch", "10"}}};
-}
-
 class Official : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (!cg::test::official_available()) return;
     folder_ = new std::string(cg::test::scratch_dir("conformance"));
-    for (const Generated& m : models(cg::test::official_dir())) {
+    for (const std::vector<std::string>& command : cg::test::staff_model_commands(cg::test::official_dir())) {
       std::vector<std::string> argv = {CG_GENERATOR_EXE};
-      argv.insert(argv.end(), m.args.begin(), m.args.end());
-      argv.push_back(m.file);
+      argv.insert(argv.end(), command.begin(), command.end());
       const auto r = cg::test::run_process(argv, *folder_);
       ASSERT_EQ(r.exit_code, 0) << r.err;
     }

@@ -107,11 +107,7 @@ TEST_F(Validator, every_staff_scene_exported) {
   if (!cg::test::official_available()) GTEST_SKIP() << "no staff scenes in " << cg::test::official_dir();
   const std::string dir = cg::test::scratch_dir("gltf_staff");
   const std::string official = cg::test::official_dir();
-  const std::vector<std::vector<std::string>> models = {
-      {"cone", "1", "2", "4", "3", "cone_1_2_4_3.3d"}, {"sphere", "1", "10", "10", "sphere_1_10_10.3d"},
-      {"sphere", "1", "8", "8", "sphere_1_8_8.3d"},     {"box", "2", "3", "box_2_3.3d"},
-      {"plane", "2", "3", "plane_2_3.3d"},             {"patch", official + "/phase_3/teapot.patch", "10", "bezier_10.3d"}};
-  for (const auto& m : models) {
+  for (const auto& m : cg::test::staff_model_commands(official)) {
     std::vector<std::string> argv = {CG_GENERATOR_EXE};
     argv.insert(argv.end(), m.begin(), m.end());
     run_ok(argv, dir);

@@ -52,4 +52,13 @@ std::string copy_golden_scene(const std::string& name, const std::string& folder
   return to.string();
 }
 
+std::vector<std::vector<std::string>> staff_model_commands(const std::string& official) {
+  return {{"cone", "1", "2", "4", "3", "cone_1_2_4_3.3d"},
+          {"sphere", "1", "10", "10", "sphere_1_10_10.3d"},
+          {"sphere", "1", "8", "8", "sphere_1_8_8.3d"},
+          {"box", "2", "3", "box_2_3.3d"},
+          {"plane", "2", "3", "plane_2_3.3d"},
+          {"patch", official + "/phase_3/teapot.patch", "10", "bezier_10.3d"}};
+}
+
 }  // namespace cg::test
