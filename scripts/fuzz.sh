@@ -13,6 +13,9 @@
 #   build-fuzz/fuzz/<target> build-fuzz/crashes/<file>
 # and add it to tests/bad_inputs/. Exit status: 0 when no target found anything, 1 otherwise.
 # FUZZ_JOBS=N runs up to N targets at once (default 1: one after another), for long runs.
+# FUZZ_TIMEOUT=S: one input running longer than S wall-clock seconds is a hang (default 10; raise
+# it when targets share the CPU with more work than it has cores, where a starved run would
+# otherwise be called a hang).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -35,11 +38,15 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/.ci/lsan.supp}
 fuzz_one() {
   local t=$1 status=0
   mkdir -p "$build/corpus-run/$t"
-  local log="$build/crashes/$t.log"
-  # -timeout: one input running longer than 10 s is a hang; -rss_limit_mb: so is exhausting memory.
-  "$build/fuzz/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-    -artifact_prefix="$build/crashes/$t-" "$build/corpus-run/$t" "$build/fuzz/corpus/$t" \
-    >"$log" 2>&1 || status=$?
+  local log="$build/crashes/$t.log" timing="$build/crashes/$t.time"
+  # -timeout: an input running longer than that is a hang; -rss_limit_mb: so is exhausting memory.
+  local TIMEFORMAT='%R %U %S'
+  { time "$build/fuzz/$t" -max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 \
+      -print_final_stats=1 -artifact_prefix="$build/crashes/$t-" "$build/corpus-run/$t" "$build/fuzz/corpus/$t" \
+      >"$log" 2>&1 ; } 2>"$timing" || status=$?
+  local wall user sys cpu
+  read -r wall user sys <"$timing" || true
+  cpu=$(awk -v u="${user:-0}" -v s="${sys:-0}" 'BEGIN { printf "%.0f", u + s }')
   local execs edges last cov ft share
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   edges=$(sed -n 's/.*(\([0-9]*\) inline 8-bit counters).*/\1/p' "$log" | head -1)
@@ -47,7 +54,7 @@ fuzz_one() {
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$last")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$last")
   share=$(awk -v c="${cov:-0}" -v e="${edges:-0}" 'BEGIN { if (e > 0) printf "%.1f%%", 100 * c / e; else print "?" }')
-  echo "$t: ${execs:-?} executions in ${seconds}s, exit $status, coverage ${cov:-?} of ${edges:-?} edges ($share)," \
+  echo "$t: ${execs:-?} executions in ${wall%.*} s (${cpu} s of CPU), exit $status, coverage ${cov:-?} of ${edges:-?} edges ($share)," \
     "${ft:-?} features, corpus $(ls "$build/corpus-run/$t" | wc -l) inputs (log: $log)"
   if ((status != 0)); then
     grep -E "ERROR|SUMMARY|check failed|Test unit written" "$log" | head -20 || true
