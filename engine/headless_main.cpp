@@ -62,7 +62,7 @@ int run_headless(const scene::Scene& scene, const EngineOptions& options) {
     std::printf("wrote %s (%s, %s, %d frame%s at %g fps, t=%g..%g s, %s)\n", shown_path(options.output).c_str(),
                 output::video_description(*video_kind), size.c_str(), options.frames, options.frames == 1 ? "" : "s",
                 options.fps, options.time, options.time + (options.frames - 1) / options.fps,
-                human_bytes(video->bytes()).c_str());
+                video->in_place() ? "written in place" : human_bytes(video->bytes()).c_str());
     return 0;
   }
   for (int k = 0; k < options.frames; ++k)

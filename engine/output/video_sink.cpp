@@ -174,6 +174,7 @@ void VideoSink::finish() {
   if (status != 0) fail("the encoding failed", status);
   struct stat info {};
   if (::fstat(out_->descriptor(), &info) == 0) bytes_ = static_cast<std::uint64_t>(info.st_size);
+  in_place_ = out_->in_place();
   out_->commit();
   out_.reset();
 }

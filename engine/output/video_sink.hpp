@@ -39,8 +39,10 @@ class VideoSink final : public FrameSink {
   void finish() override;
   Image spare() override { return std::move(last_); }
 
-  // After finish(): the file's size in bytes.
+  // After finish(): the file's size in bytes (0 for a device or FIFO written in place).
   std::uint64_t bytes() const { return bytes_; }
+  // Whether the output is a device or FIFO written in place (cg::OutputFile::in_place).
+  bool in_place() const { return in_place_; }
 
  private:
   // Throws "<what> after N frames: ffmpeg: <its last error line, or how it ended>"; the
@@ -58,6 +60,7 @@ class VideoSink final : public FrameSink {
   int stderr_fd_ = -1;  // an unnamed temporary file holding what ffmpeg says
   int frames_ = 0;
   std::uint64_t bytes_ = 0;
+  bool in_place_ = false;
   Image last_;
 };
 

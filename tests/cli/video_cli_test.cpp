@@ -140,6 +140,22 @@ TEST_F(Video, the_extension_chooses_h264_mp4_vp9_webm_or_gif) {
   EXPECT_EQ(new_files(), (std::vector<std::string>{"OUT.GIF", "out.mp4", "out.webm"}));
 }
 
+// A FIFO (a pipe to a player or an uploader) is written in place and stays a FIFO; the MP4 is
+// fragmented, so the reader gets a video it can play without seeking.
+TEST_F(Video, a_fifo_named_as_the_video_is_written_in_place) {
+  const std::string script = "mkfifo pipe.mp4 && { cat pipe.mp4 > got.mp4 & } && DISPLAY= '" +
+                             std::string(CG_ENGINE_EXE) + "' '" + scene_ +
+                             "' --headless --output pipe.mp4 --frames 12 --size 96x64; status=$?; wait; exit $status";
+  const auto r = run_process({"/bin/bash", "-c", script}, dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote pipe.mp4 (H.264 MP4 video, 96x64, 12 frames at 25 fps, t=0..0.44 s, written in place)"),
+            std::string::npos) << r.out;
+  EXPECT_TRUE(fs::is_fifo(dir_ + "/pipe.mp4")) << "the FIFO was replaced";
+  const std::string p = probe("got.mp4");
+  EXPECT_NE(p.find("codec_name=h264\n"), std::string::npos) << p;
+  EXPECT_NE(p.find("nb_read_frames=12\n"), std::string::npos) << p;
+}
+
 TEST_F(Video, the_mp4_has_its_index_in_front_for_browsers) {
   ASSERT_EQ(engine({"--output", "web.mp4", "--frames", "5", "--size", "64x64"}).exit_code, 0);
   const std::string bytes = cg::read_file(dir_ + "/web.mp4");
