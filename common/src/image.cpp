@@ -73,6 +73,7 @@ Image decode(const std::string& path, const image_header::ReadAt& read_at, std::
     fail(path, header.format + " header says " + size + " pixels, which takes at least " +
                    human_bytes(header.min_file_bytes) + "; the file has " + human_bytes(file_size) +
                    ": it is truncated, or its header is wrong");
+  if (!header.layout_problem.empty()) fail(path, header.layout_problem);
 
   Source source{&read_at, file_size};
   int w = 0, h = 0;

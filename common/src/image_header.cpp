@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
 
 namespace cg::image_header {
 
@@ -65,6 +66,25 @@ Header png(const Bytes& b) {
                                   std::to_string(depth) + " is not valid PNG (corrupt)");
   const U64 row = ceil_div(mul(h.width, channels, depth), 8);
   h.min_file_bytes = add(8 + 25 + 12 + 12, ceil_div(mul(h.height, row), 1032));
+  // Every chunk up to IEND must fit in the file: stb_image grows its buffer for a chunk's data to
+  // the length the chunk claims before reading it (a 102-byte file claiming a 2 GiB IDAT made it
+  // ask for 2 GiB: found by fuzz_image_file). Chunks are at least 12 bytes, so the walk is short.
+  for (U64 offset = 8; offset < b.size;) {
+    unsigned char c[8];
+    if (!b.get(offset, c, sizeof c)) {
+      h.layout_problem = "the file ends inside the image data (truncated): it stops inside a chunk header";
+      break;
+    }
+    const U64 length = be32(c), left = b.size - offset - 8;
+    if (length > left || left - length < 4) {
+      h.layout_problem = "the file ends inside the image data (truncated): a " +
+                         std::string(reinterpret_cast<const char*>(c + 4), 4) + " chunk claims " +
+                         std::to_string(length) + " bytes, " + std::to_string(left) + " are left";
+      break;
+    }
+    if (std::memcmp(c + 4, "IEND", 4) == 0) break;
+    offset += 12 + length;
+  }
   return h;
 }
 

@@ -19,6 +19,9 @@ struct Header {
   // Non-empty when the file is refused from its header alone: a variant the decoder does not
   // read, or a header cut short. Says why, in words for the user.
   std::string problem;
+  // Non-empty when the file's structure cannot be complete (a PNG chunk claiming more bytes than
+  // are left): refused after the size limits, before decoding. A whole message.
+  std::string layout_problem;
 };
 
 // Reads up to `n` bytes at `offset` into `out`, returning how many were there.

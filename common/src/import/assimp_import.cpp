@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <span>
 #include <string_view>
+#include <vector>
 
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
@@ -23,6 +25,29 @@ namespace cg::import::detail {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The statements of an OBJ file this toolchain reads (geometry, groups, materials); every other
+// line is turned into a comment before assimp sees the file. assimp 5.2's OBJ parser crashes on
+// some statements it does not expect ("map_ns" after an "mtllib": a SEGV found by fuzz_import),
+// and the project's own OBJ reader, which has checked the geometry by then, skips them anyway.
+// Bytes are replaced in place ('#' for the statement's first character), so line numbers hold.
+std::vector<std::uint8_t> obj_statements_only(std::span<const std::uint8_t> bytes) {
+  static constexpr std::string_view kKept[] = {"v", "vt", "vn", "f", "l", "p", "o", "g", "s", "usemtl", "mtllib"};
+  std::vector<std::uint8_t> out(bytes.begin(), bytes.end());
+  std::size_t i = 0;
+  while (i < out.size()) {
+    std::size_t start = i;
+    while (start < out.size() && (out[start] == ' ' || out[start] == '\t')) ++start;
+    std::size_t end = start;
+    while (end < out.size() && out[end] != ' ' && out[end] != '\t' && out[end] != '\n' && out[end] != '\r') ++end;
+    const std::string_view keyword(reinterpret_cast<const char*>(out.data()) + start, end - start);
+    if (!keyword.empty() && keyword[0] != '#' && std::find(std::begin(kKept), std::end(kKept), keyword) == std::end(kKept))
+      out[start] = '#';
+    while (end < out.size() && out[end] != '\n') ++end;
+    i = end + 1;
+  }
+  return out;
+}
 
 constexpr std::uint64_t kMaxSideFileBytes = std::uint64_t{1} << 30;  // a material library, say
 
@@ -206,6 +231,11 @@ Model read_with_assimp(std::span<const std::uint8_t> bytes, Format format, const
       // The project's own OBJ reader checks the geometry first (with line numbers in its messages).
       cg::parse_model(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), name);
       break;
+  }
+  std::vector<std::uint8_t> obj_text;
+  if (format == Format::kObj) {
+    obj_text = obj_statements_only(bytes);
+    bytes = obj_text;
   }
   Assimp::Importer importer;
   importer.SetIOHandler(new FolderIO(fs::path(name).parent_path().string()));  // the importer owns it
