@@ -27,10 +27,8 @@ int run_export(const scene::Scene& scene, const EngineOptions& options) {
   // any is: never one of the run's inputs, always a name that can be written.
   const RunInputs inputs(scene, options.script);
   export_options.vet_output = [&](const std::string& path) {
-    const std::string input = inputs.input_named(path);
-    if (!input.empty())
-      throw ArgumentError("--export would write " + shown_path(path) + ", which is " + input +
-                          " of this run; an output never overwrites an input");
+    const std::string refusal = inputs.overwrite_refusal(path);
+    if (!refusal.empty()) throw ArgumentError("--export would write " + shown_path(path) + ", which is " + refusal);
     check_output_path(path);
   };
   const gltf_export::ExportSummary s = gltf_export::write_scene(scene, options.export_path, export_options);

@@ -34,10 +34,8 @@ void check_frame_outputs(const cg::scene::Scene& scene, const EngineOptions& opt
   const int files = cg::output::video_kind_of(options.output) ? 1 : options.frames;
   for (int k = 0; k < files; ++k) {
     const std::string path = cg::engine::frame_path(options.output, k, files);
-    const std::string input = inputs.input_named(path);
-    if (!input.empty())
-      throw ArgumentError("--output " + cg::shown_path(path) + " is " + input + " of this run; an output never "
-                          "overwrites an input");
+    const std::string refusal = inputs.overwrite_refusal(path);
+    if (!refusal.empty()) throw ArgumentError("--output " + cg::shown_path(path) + " is " + refusal);
     cg::check_output_path(path);
   }
 }

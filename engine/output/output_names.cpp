@@ -75,4 +75,9 @@ std::string RunInputs::input_named(const std::string& path) const {
   return {};
 }
 
+std::string RunInputs::overwrite_refusal(const std::string& path) const {
+  const std::string input = input_named(path);
+  return input.empty() ? input : input + " of this run; an output never overwrites an input";
+}
+
 }  // namespace cg::engine

@@ -36,6 +36,10 @@ class RunInputs {
   // What `path` is, when it is one of the inputs ("the scene file", "the model file x.3d (scene.xml:4)");
   // empty otherwise (a path that does not exist yet is never an input).
   std::string input_named(const std::string& path) const;
+  // When `path` is one of the inputs, the end of the refusal every writer gives ("the model file
+  // x.3d (scene.xml:4) of this run; an output never overwrites an input"), for a message that
+  // starts "OPTION PATH is " or "... which is "; empty otherwise.
+  std::string overwrite_refusal(const std::string& path) const;
 
  private:
   struct Input {

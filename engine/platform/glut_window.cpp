@@ -67,10 +67,9 @@ double seconds_now() { return glutGet(GLUT_ELAPSED_TIME) / 1000.0; }
 void save_screenshot(const std::string& path, int line) {
   try {
     // The scene now shown (it may have been reloaded) names the inputs.
-    const std::string input = RunInputs(g->live->scene(), g->script_file).input_named(path);
-    if (!input.empty()) {
-      const std::string what = "screenshot " + shown_path(path) + " is " + input + " of this run; an output never "
-                               "overwrites an input";
+    const std::string refusal = RunInputs(g->live->scene(), g->script_file).overwrite_refusal(path);
+    if (!refusal.empty()) {
+      const std::string what = "screenshot " + shown_path(path) + " is " + refusal;
       if (line > 0) throw UserError(SourcePos{g->script_file, line}, what);
       throw UserError(what);
     }
