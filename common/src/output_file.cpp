@@ -151,6 +151,20 @@ std::string temporary_name(const std::string& name, long max, unsigned long long
   return out;
 }
 
+// Whether an unnamed file (O_TMPFILE) can later be given a name: linkat() through its
+// /proc/self/fd entry, which needs /proc.
+bool can_name_unnamed_files() {
+  static const bool yes = ::access("/proc/self/fd", X_OK) == 0;
+  return yes;
+}
+
+// An unnamed regular file in `dir_fd`'s folder, or -1 where the file system (or the kernel) has
+// none. Nothing of it is left in the folder if the process dies, SIGKILL included.
+int open_unnamed(int dir_fd) {
+  if (!can_name_unnamed_files()) return -1;
+  return ::openat(dir_fd, ".", O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+}
+
 unsigned long long next_salt() {
   static std::atomic<unsigned long long> counter{0};
   unsigned long long x = static_cast<unsigned long long>(
@@ -166,7 +180,7 @@ void remove_output_temporaries() {
   g_cleanups_running.fetch_add(1);
   for (auto& slot : g_slots)
     if (TempEntry* entry = slot.load()) {
-      ::unlinkat(entry->dir_fd, entry->name, 0);
+      if (entry->name[0] != 0) ::unlinkat(entry->dir_fd, entry->name, 0);  // "": an unnamed temporary
       entry->removed.store(true);
     }
   g_cleanups_running.fetch_sub(1);
@@ -212,17 +226,15 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
     }
     install_signal_handlers();
     final_name_ = t.name;
-    for (int attempt = 0; fd_ < 0; ++attempt) {
-      temp_name_ = temporary_name(t.name, max, next_salt());
-      // Registered before it exists, so a signal arriving the moment it is created (from any
-      // thread) still finds it; removing a name that does not exist yet is harmless.
-      cleanup_slot_ = register_temporary(dir_fd_, temp_name_);
-      fd_ = ::openat(dir_fd_, temp_name_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-      if (fd_ < 0) {
-        const int error = errno;
-        unregister_temporary(cleanup_slot_);
-        cleanup_slot_ = -1;
-        if (error == EEXIST && attempt < 100) continue;
+    name_max_ = max;
+    fd_ = open_unnamed(dir_fd_);
+    unnamed_ = fd_ >= 0;
+    // An unnamed temporary has nothing to remove, but a cleanup still marks it, so that its
+    // commit() fails as a named one's does.
+    if (unnamed_) cleanup_slot_ = register_temporary(dir_fd_, "");
+    if (!unnamed_) {
+      const int error = create_named_temporary(O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC);
+      if (error != 0) {
         ::close(dir_fd_);
         dir_fd_ = -1;
         fail(path_, "cannot write: " + reason(error));
@@ -235,6 +247,36 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
 }
 
 OutputFile::~OutputFile() { discard(); }
+
+int OutputFile::create_named_temporary(int open_flags) {
+  const int unnamed_slot = open_flags == 0 ? cleanup_slot_ : -1;
+  if (temporary_removed(unnamed_slot)) return EINTR;
+  // Leaves the unnamed file's slot in place until the named one is registered.
+  struct Release {
+    int slot;
+    ~Release() { unregister_temporary(slot); }
+  } release{unnamed_slot};
+  cleanup_slot_ = -1;
+  for (int attempt = 0;; ++attempt) {
+    temp_name_ = temporary_name(final_name_, name_max_, next_salt());
+    // Registered before it exists, so a signal arriving the moment it is created (from any
+    // thread) still finds it; removing a name that does not exist yet is harmless.
+    cleanup_slot_ = register_temporary(dir_fd_, temp_name_);
+    int error = 0;
+    if (open_flags != 0) {
+      fd_ = ::openat(dir_fd_, temp_name_.c_str(), open_flags, 0666);
+      if (fd_ < 0) error = errno;
+    } else {
+      const std::string self = "/proc/self/fd/" + std::to_string(fd_);
+      if (::linkat(AT_FDCWD, self.c_str(), dir_fd_, temp_name_.c_str(), AT_SYMLINK_FOLLOW) != 0) error = errno;
+    }
+    if (error == 0) return 0;
+    unregister_temporary(cleanup_slot_);
+    cleanup_slot_ = -1;
+    temp_name_.clear();
+    if (error != EEXIST || attempt >= 100) return error;
+  }
+}
 
 void OutputFile::discard() {
   if (fd_ >= 0) ::close(fd_);
@@ -292,6 +334,9 @@ void OutputFile::commit() {
   if (fd_ < 0) fail(path_, "write failed: the output was already closed");
   flush();
   int error = write_errno_;
+  // An unnamed file gets its temporary name only now, complete: the moment between this and the
+  // rename is the only one in which a SIGKILL leaves a temporary behind.
+  if (error == 0 && unnamed_) error = create_named_temporary(0);
   if (::close(fd_) != 0 && error == 0) error = errno;
   fd_ = -1;
   if (error == 0 && !in_place_ && temporary_removed(cleanup_slot_)) error = EINTR;

@@ -1,6 +1,8 @@
 // SIGTERM, SIGINT and SIGHUP in the middle of writing: the generator and the engine remove their
 // temporary files and end as the signal ends them; a file that was there before stays as it was,
-// and frames finished before the signal stay whole.
+// and frames finished before the signal stay whole. SIGKILL: nothing is left either, because a
+// temporary is unnamed until it is complete.
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -40,6 +42,16 @@ std::vector<std::string> listing(const std::string& dir) {
   return names;
 }
 
+// Bytes `pid` has written so far (its /proc io "wchar"), or -1.
+long long written_bytes(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/io");
+  std::string key;
+  long long value = -1;
+  while (in >> key >> value)
+    if (key == "wchar:") return value;
+  return -1;
+}
+
 // Starts `argv` in `dir` with default signal dispositions and its output in `log`.
 pid_t start(const std::vector<std::string>& argv, const std::string& dir, const std::string& log) {
   const pid_t pid = ::fork();
@@ -59,12 +71,27 @@ pid_t start(const std::vector<std::string>& argv, const std::string& dir, const 
   return pid;
 }
 
-// Waits (up to 120 s) for a temporary to appear in `dir` while `pid` runs; false if the process
-// ended first or it never came.
-bool wait_for_temporary(pid_t pid, const std::string& dir) {
+// True when `pid` holds open a temporary in `dir`: a named one (".NAME.tmp-XXXXXX"), or an
+// unnamed one (O_TMPFILE), which /proc shows as "DIR/#INODE (deleted)".
+bool writes_temporary(pid_t pid, const std::string& dir) {
+  const std::string prefix = fs::canonical(dir).string() + "/";
+  std::error_code error;
+  for (const auto& e : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", error)) {
+    const std::string target = fs::read_symlink(e.path(), error).string();
+    if (error || !target.starts_with(prefix)) continue;
+    const std::string name = target.substr(prefix.size());
+    if (name.find(".tmp-") != std::string::npos || (name.starts_with("#") && name.ends_with(" (deleted)")))
+      return true;
+  }
+  return false;
+}
+
+// Waits (up to 120 s) until `pid` is writing a temporary in `dir` and has written at least
+// `bytes` of output in all; false if the process ended first or that never came.
+bool wait_for_temporary(pid_t pid, const std::string& dir, long long bytes = 0) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (std::chrono::steady_clock::now() < until) {
-    if (has_temporary(dir)) return true;
+    if (writes_temporary(pid, dir) && written_bytes(pid) >= bytes) return true;
     int status = 0;
     if (::waitpid(pid, &status, WNOHANG) == pid) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -124,6 +151,52 @@ TEST_P(Signals, engine_removes_the_frame_it_was_writing_and_keeps_the_finished_o
   }
   if (slurp(dir + "/f_0002.png") != "keep me\n") {
     EXPECT_NO_THROW(cg::read_image(dir + "/f_0002.png")) << "f_0002.png was replaced by a partial file";
+  }
+}
+
+// SIGKILL cannot be caught: what is left is whatever was in the folder. The temporary is unnamed
+// until complete, so nothing is (where the file system has unnamed files; ext4, XFS, Btrfs and
+// tmpfs do).
+TEST(Sigkill, the_generator_killed_mid_write_leaves_the_old_output_and_nothing_else) {
+  const std::string dir = cg::test::scratch_dir("sigkill_generator");
+  const std::string log = dir + ".log";
+  {
+    const int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY, 0600);
+    if (fd < 0) GTEST_SKIP() << "this file system has no unnamed files (O_TMPFILE)";
+    ::close(fd);
+  }
+  { std::ofstream(dir + "/big.3d.indexed") << "keep me\n"; }
+  const pid_t pid = start({CG_GENERATOR_EXE, "--indexed", "sphere", "1", "2000", "2000", "big.3d"}, dir, log);
+  // 8 MiB written: the temporary holds data when the process dies.
+  ASSERT_TRUE(wait_for_temporary(pid, dir, 8ll << 20)) << "the generator wrote no temporary: " << slurp(log);
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  EXPECT_EQ(wait_for_signal(pid), SIGKILL) << slurp(log);
+  EXPECT_EQ(listing(dir), std::vector<std::string>{"big.3d.indexed"}) << "a temporary was left";
+  EXPECT_EQ(slurp(dir + "/big.3d.indexed"), "keep me\n");
+}
+
+TEST(Sigkill, the_engine_killed_mid_frame_leaves_only_whole_frames) {
+  if (std::string(CG_ENGINE_EXE).empty()) GTEST_SKIP() << "the engine is not built";
+  const std::string dir = cg::test::scratch_dir("sigkill_engine");
+  const std::string log = dir + ".log";
+  {
+    const int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY, 0600);
+    if (fd < 0) GTEST_SKIP() << "this file system has no unnamed files (O_TMPFILE)";
+    ::close(fd);
+  }
+  fs::copy_file(cg::test::source_dir() + "/tests/bad_inputs/shared/tri.3d", dir + "/tri.3d");
+  std::ofstream(dir + "/scene.xml") << "<world><group><models><model file=\"tri.3d\"/></models></group></world>\n";
+  const pid_t pid = start({CG_ENGINE_EXE, "scene.xml", "--headless", "--output", "f.png", "--frames", "50", "--size",
+                           "4096x4096"},
+                          dir, log);
+  ASSERT_TRUE(wait_for_temporary(pid, dir)) << "no temporary while the engine ran: " << slurp(log);
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  EXPECT_EQ(wait_for_signal(pid), SIGKILL) << slurp(log);
+  EXPECT_FALSE(has_temporary(dir)) << ::testing::PrintToString(listing(dir));
+  for (const std::string& name : listing(dir)) {
+    if (name.starts_with("f_")) {
+      EXPECT_NO_THROW(cg::read_image(dir + "/" + name)) << name << " is not a whole PNG";
+    }
   }
 }
 

@@ -58,18 +58,37 @@ class OutputFiles : public ::testing::Test {
   std::string dir_;
 };
 
-TEST_F(OutputFiles, a_new_file_appears_only_on_commit_and_a_hidden_temporary_before) {
+// Whether this folder's file system has unnamed files (O_TMPFILE), which OutputFile uses.
+bool has_unnamed_files(const std::string& dir) {
+  const int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY, 0600);
+  if (fd < 0) return false;
+  ::close(fd);
+  return ::access("/proc/self/fd", X_OK) == 0;
+}
+
+TEST_F(OutputFiles, a_new_file_appears_only_on_commit_and_nothing_is_in_the_folder_before) {
+  if (!has_unnamed_files(dir_)) GTEST_SKIP() << "no O_TMPFILE here: the temporary is named from the start";
   {
     cg::OutputFile out(path("a.3d"));
     out.put("hello");
     EXPECT_FALSE(fs::exists(path("a.3d")));
-    const auto names = listing();
-    ASSERT_EQ(names.size(), 1u);
-    EXPECT_THAT(names[0], ::testing::StartsWith(".a.3d.tmp-"));
+    EXPECT_EQ(listing(), std::vector<std::string>{}) << "the temporary should be unnamed until commit()";
     out.commit();
   }
   EXPECT_EQ(listing(), std::vector<std::string>{"a.3d"});
   EXPECT_EQ(slurp(path("a.3d")), "hello");
+}
+
+TEST_F(OutputFiles, the_temporary_is_named_only_at_commit_and_replaces_the_old_file_whole) {
+  std::ofstream(path("b.3d")) << "old";
+  {
+    cg::OutputFile out(path("b.3d"));
+    for (int i = 0; i < 300000; ++i) out.put("0123456789");  // past the 1 MiB buffer: written out
+    EXPECT_EQ(slurp(path("b.3d")), "old");
+    out.commit();
+  }
+  EXPECT_EQ(listing(), std::vector<std::string>{"b.3d"});
+  EXPECT_EQ(slurp(path("b.3d")).size(), 3000000u);
 }
 
 TEST_F(OutputFiles, an_abandoned_output_leaves_the_old_file_and_no_temporary) {
@@ -195,7 +214,8 @@ TEST_F(OutputFiles, the_signal_cleanup_removes_open_temporaries_and_their_commit
     cg::OutputFile a(path("a.3d")), b(path("b.3d"));
     a.put("a");
     b.put("b");
-    EXPECT_EQ(listing().size(), 3u);
+    // Unnamed temporaries are not in the folder at all; named ones are.
+    EXPECT_EQ(listing().size(), has_unnamed_files(dir_) ? 1u : 3u);
     cg::remove_output_temporaries();
     EXPECT_EQ(listing(), std::vector<std::string>{"b.3d"});
     EXPECT_THROW(a.commit(), cg::UserError);

@@ -8,8 +8,13 @@
 //    replaced by a regular file, and its write errors (ENOSPC from /dev/full) are reported. A FIFO
 //    without a reader is refused rather than waited on.
 //  - A folder, a block device or a socket is refused.
-//  - The temporary is ".<start of the name>.tmp-XXXXXX" in the same folder, cut so that it fits
+//  - The temporary is an unnamed file in the output's folder (O_TMPFILE), named only once it is
+//    complete, just before the rename: a process killed while writing (SIGKILL, a crash, the OOM
+//    killer) leaves nothing. Where the file system has no unnamed files (or /proc is missing) it
+//    is named from the start. Its name is ".<start of the name>.tmp-XXXXXX", cut so that it fits
 //    wherever the output's name fits (a 255-byte name gets a 255-byte temporary).
+//  - A replaced file is a new file (a new inode) with the old one's permissions: other hard links
+//    to the old file keep the old content, as with any replacement that is atomic.
 //  - SIGTERM, SIGINT and SIGHUP remove every temporary still open, then end the process as the
 //    signal would have. The handlers are installed the first time an output is opened, except
 //    for a signal the process was started ignoring (nohup) or that already has a handler; such a
@@ -60,12 +65,17 @@ class OutputFile {
   }
   void write_out(const char* data, std::size_t size);
   void discard();
+  // Gives the temporary a fresh name: creates it with `open_flags`, or with 0 links the unnamed
+  // open file under it. Returns 0 or the errno of the last attempt.
+  int create_named_temporary(int open_flags);
 
   std::string path_;
   int fd_ = -1;
   bool in_place_ = false;
   int dir_fd_ = -1;          // the temporary's folder (temp-and-rename only)
-  std::string temp_name_;    // within dir_fd_
+  std::string temp_name_;    // within dir_fd_; empty while the temporary is unnamed
+  bool unnamed_ = false;     // the temporary is an O_TMPFILE file until commit() names it
+  long name_max_ = 255;      // of dir_fd_'s folder
   std::string final_name_;   // within dir_fd_: the file that commit() replaces
   int cleanup_slot_ = -1;    // this temporary's entry for the signal handlers
   std::vector<char, UninitialisedAllocator<char>> buffer_;  // not zeroed: pages fault as used
