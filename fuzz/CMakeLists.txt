@@ -7,6 +7,7 @@
 #                fuzz_model_file  read_model_file at any block size, then every writer and back
 #                fuzz_image_file  read_image, then write_png and back
 #                fuzz_scene_file  load_scene reading every model and texture it names
+#                fuzz_obj_mtl     an OBJ and its .mtl through cg::import::read_model, then its textures
 # Each target's seed corpus is copied to <build>/fuzz/corpus/<target>/ at build time.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(WARNING "CG_FUZZ needs clang (libFuzzer); configure with CXX=clang++ CC=clang. Skipping fuzz/.")
@@ -45,6 +46,8 @@ cg_fuzz_target(fuzz_import fuzz_import.cpp cg_import)
 cg_fuzz_target(fuzz_model_file fuzz_model_file.cpp cg_common)
 cg_fuzz_target(fuzz_image_file fuzz_image_file.cpp cg_common)
 cg_fuzz_target(fuzz_scene_file fuzz_scene_file.cpp cg_engine_core)
+cg_fuzz_target(fuzz_obj_mtl fuzz_obj_mtl.cpp cg_import)
+target_compile_definitions(fuzz_obj_mtl PRIVATE CG_FUZZ_TINY_PNG="${PROJECT_SOURCE_DIR}/tests/bad_inputs/shared/tiny.png")
 
 # ---- seed corpora ----------------------------------------------------------------------------
 set(src ${PROJECT_SOURCE_DIR})
@@ -83,6 +86,8 @@ cg_fuzz_seeds(fuzz_import ${import_seeds})
 cg_fuzz_seeds(fuzz_model_file ${model_seeds})
 cg_fuzz_seeds(fuzz_image_file ${image_seeds})
 cg_fuzz_seeds(fuzz_scene_file ${scene_seeds})
+file(GLOB obj_mtl_seeds CONFIGURE_DEPENDS ${src}/fuzz/seeds/obj_mtl/*)
+cg_fuzz_seeds(fuzz_obj_mtl ${obj_mtl_seeds})
 
 # Stand-ins for the asset names in the scene seeds (file="..." and texture="...").
 set(asset_names)

@@ -4,7 +4,7 @@
 #   scripts/fuzz.sh SECONDS [TARGET...]      (default: every target below)
 # targets: in memory   fuzz_patch fuzz_model fuzz_scene fuzz_import
 #          through files (block reader, image decoding, writers)
-#                      fuzz_model_file fuzz_image_file fuzz_scene_file
+#                      fuzz_model_file fuzz_image_file fuzz_scene_file fuzz_obj_mtl
 # For each it prints its coverage: edges reached of those instrumented (libFuzzer's "cov"), its
 # features ("ft") and corpus size.
 # Inputs that crash (or leak, or break a checked invariant) are saved as
@@ -25,7 +25,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:?usage: scripts/fuzz.sh SECONDS [TARGET...]}
 shift
 targets=("$@")
-((${#targets[@]})) || targets=(fuzz_patch fuzz_model fuzz_scene fuzz_import fuzz_model_file fuzz_image_file fuzz_scene_file)
+((${#targets[@]})) || targets=(fuzz_patch fuzz_model fuzz_scene fuzz_import fuzz_model_file fuzz_image_file fuzz_scene_file fuzz_obj_mtl)
 build=${FUZZ_BUILD_DIR:-$PWD/build-fuzz}
 # The file targets write each input to a scratch folder: in memory where there is a tmpfs.
 if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "cg/error.hpp"
@@ -90,6 +91,70 @@ TEST(Import, obj_materials_become_parts_with_their_colours_and_texture_file) {
   ASSERT_GE(checker.texture, 0);
   EXPECT_EQ(fs::path(m.textures[static_cast<std::size_t>(checker.texture)].file).filename(), "checker.png");
   EXPECT_EQ(fs::path(m.textures[0].file).parent_path(), fs::path(data("")).parent_path());
+}
+
+// An OBJ naming `mtl` as its material library, in a fresh folder; returns the OBJ's path.
+std::string obj_with_library(const std::string& folder, const std::string& mtl) {
+  const std::string dir = cg::test::scratch_dir(folder);
+  std::ofstream(dir + "/m.obj") << "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                   "usemtl a\nf 1 2 3\nusemtl b\nf 2 4 3\n";
+  std::ofstream(dir + "/m.mtl", std::ios::binary) << mtl;
+  return dir + "/m.obj";
+}
+
+std::string texture_of(const cg::import::Model& m, std::size_t part) {
+  const int material = m.parts.at(part).material;
+  if (material < 0) return "(no material)";
+  const int texture = m.materials.at(static_cast<std::size_t>(material)).texture;
+  return texture < 0 ? "(no texture)" : fs::path(m.textures.at(static_cast<std::size_t>(texture)).file).filename().string();
+}
+
+TEST(ImportMtl, texture_options_are_read_past_to_the_file_name) {
+  const auto m = cg::import::read_model(
+      obj_with_library("import_mtl_options", "newmtl a\nKd 1 0 0\nmap_Kd -s 2 2 1 -o 0.5 -clamp on -bm 0.3 a.png\n"
+                                             "newmtl b\nKd 0 0 1\nmap_Kd -imfchan r -unknown b.png"),
+      Format::kObj);
+  ASSERT_EQ(m.parts.size(), 2u);
+  EXPECT_EQ(texture_of(m, 0), "a.png");
+  EXPECT_EQ(texture_of(m, 1), "b.png");
+  EXPECT_NEAR(m.materials.at(static_cast<std::size_t>(m.parts[1].material)).colour.diffuse.b, 1.0f, 1e-6f);
+}
+
+TEST(ImportMtl, a_texture_statement_without_a_file_name_or_before_any_material_is_left_out) {
+  // One before any "newmtl" made assimp write through a null material (fuzz_obj_mtl).
+  for (const char* mtl : {"newmtl a\nKd 1 0 0\nmap_Kd ", "newmtl a\nKd 1 0 0\nmap_Kd -s 1 1 1\n", "newmtl a\nmap_Kd\n",
+                          "map_Kd before_any_material.png\nnewmtl a\nKd 1 0 0\n"}) {
+    const auto m = cg::import::read_model(obj_with_library("import_mtl_no_name", mtl), Format::kObj);
+    EXPECT_EQ(texture_of(m, 0), "(no texture)") << mtl;
+  }
+}
+
+TEST(ImportMtl, statements_this_toolchain_does_not_use_are_ignored) {
+  const auto m = cg::import::read_model(
+      obj_with_library("import_mtl_unused", "newmtl a\nKd 0 1 0\nmap_bump\nbump\nrefl -type sphere\nd 0.5\nillum 2\n"
+                                            "norm\ndisp\nPr 1\nnewmtl b\nKd 0 0 1\n"),
+      Format::kObj);
+  ASSERT_EQ(m.parts.size(), 2u);
+  EXPECT_NEAR(m.materials.at(static_cast<std::size_t>(m.parts[0].material)).colour.diffuse.g, 1.0f, 1e-6f);
+}
+
+TEST(ImportMtl, a_missing_library_is_a_warning_and_the_model_reads) {
+  const std::string obj = obj_with_library("import_mtl_missing", "");
+  fs::remove(fs::path(obj).parent_path() / "m.mtl");
+  const auto m = cg::import::read_model(obj, Format::kObj);
+  EXPECT_EQ(triangles(m), 2u);
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_THAT(m.warnings[0], ::testing::HasSubstr("material library \"m.mtl\" not found"));
+}
+
+TEST(ImportMtl, a_library_holding_a_nul_byte_is_refused_at_its_line) {
+  const std::string obj = obj_with_library("import_mtl_nul", std::string("newmtl a\nKd 1 0 0\nKs 1\0 0 0\n", 27));
+  try {
+    cg::import::read_model(obj, Format::kObj);
+    FAIL() << "accepted";
+  } catch (const cg::UserError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("m.mtl:3: holds a NUL byte"));
+  }
 }
 
 TEST(Import, gltf_with_a_data_uri_applies_its_node_transform_and_flat_normals) {

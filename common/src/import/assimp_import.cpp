@@ -3,20 +3,25 @@
 // the STL size rule, the project's OBJ reader), so a lying count never reaches an allocation.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
 
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include "cg/error.hpp"
+#include "cg/input_file.hpp"
 #include "cg/mesh_normals.hpp"
 #include "cg/model_io.hpp"
+#include "cg/text.hpp"
 #include "import_parts.hpp"
 #include "ply_check.hpp"
 
@@ -26,14 +31,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The statements of an OBJ file this toolchain reads (geometry, groups, materials); every other
-// line is turned into a comment before assimp sees the file. assimp 5.2's OBJ parser crashes on
-// some statements it does not expect ("map_ns" after an "mtllib": a SEGV found by fuzz_import),
-// and the project's own OBJ reader, which has checked the geometry by then, skips them anyway.
-// Bytes are replaced in place ('#' for the statement's first character), so line numbers hold.
-std::vector<std::uint8_t> obj_statements_only(std::span<const std::uint8_t> bytes) {
-  static constexpr std::string_view kKept[] = {"v", "vt", "vn", "f", "l", "p", "o", "g", "s", "usemtl", "mtllib"};
-  std::vector<std::uint8_t> out(bytes.begin(), bytes.end());
+// The statements of OBJ and MTL files this toolchain reads (geometry, groups, materials; the
+// colours, shininess and diffuse texture of a material); every other line is turned into a
+// comment before assimp sees the file. assimp 5.2's OBJ parser crashes on some statements it
+// does not expect ("map_ns" after an "mtllib": a SEGV found by fuzz_import). Bytes are replaced
+// in place ('#' for the statement's first character), so line numbers hold.
+constexpr std::string_view kObjStatements[] = {"v", "vt", "vn", "f", "l", "p", "o", "g", "s", "usemtl", "mtllib"};
+constexpr std::string_view kMtlStatements[] = {"newmtl", "Ka", "Kd", "Ks", "Ke", "Ns", "map_Kd"};
+
+// With `opener`, every statement before the first `opener` statement is dropped too: assimp 5.2
+// writes an MTL's "map_Kd" before any "newmtl" into a material that does not exist (a SEGV
+// found by fuzz_obj_mtl).
+template <std::size_t N>
+void keep_statements(std::span<std::uint8_t> out, const std::string_view (&kept)[N], std::string_view opener = {}) {
+  bool opened = opener.empty();
   std::size_t i = 0;
   while (i < out.size()) {
     std::size_t start = i;
@@ -41,18 +52,29 @@ std::vector<std::uint8_t> obj_statements_only(std::span<const std::uint8_t> byte
     std::size_t end = start;
     while (end < out.size() && out[end] != ' ' && out[end] != '\t' && out[end] != '\n' && out[end] != '\r') ++end;
     const std::string_view keyword(reinterpret_cast<const char*>(out.data()) + start, end - start);
-    if (!keyword.empty() && keyword[0] != '#' && std::find(std::begin(kKept), std::end(kKept), keyword) == std::end(kKept))
-      out[start] = '#';
+    if (keyword == opener) opened = true;
+    const bool drop = !keyword.empty() && keyword[0] != '#' &&
+                      (!opened || std::find(std::begin(kept), std::end(kept), keyword) == std::end(kept));
+    if (drop) out[start] = '#';
     while (end < out.size() && out[end] != '\n') ++end;
     i = end + 1;
   }
+}
+
+std::vector<std::uint8_t> obj_statements_only(std::span<const std::uint8_t> bytes) {
+  std::vector<std::uint8_t> out(bytes.begin(), bytes.end());
+  keep_statements(out, kObjStatements);
   return out;
 }
 
 constexpr std::uint64_t kMaxSideFileBytes = std::uint64_t{1} << 30;  // a material library, say
 
 // Files the model names (an OBJ's .mtl) are opened relative to the model's folder, read only,
-// and only when of a sane size.
+// whole and only when of a sane size, and handed to assimp from memory: a material library is
+// text (a NUL byte refuses it), ends with a line break, and keeps only kMtlStatements from its
+// first "newmtl" on. A library
+// that cannot be read is recorded (problem()) for the caller to report, and one that is not
+// there too (missing()), for a warning: assimp itself would go on without it, saying nothing.
 class FolderIO : public Assimp::DefaultIOSystem {
  public:
   explicit FolderIO(std::string folder) : folder_(std::move(folder)) {}
@@ -60,17 +82,41 @@ class FolderIO : public Assimp::DefaultIOSystem {
   Assimp::IOStream* Open(const char* file, const char* mode) override {
     if (std::string_view(mode).find_first_of("wa+") != std::string_view::npos) return nullptr;
     const std::string path = place(file);
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > kMaxSideFileBytes) return nullptr;
-    return DefaultIOSystem::Open(path.c_str(), mode);
+    std::error_code error;
+    if (!fs::exists(path, error)) {
+      // assimp asks more than once for the same library.
+      if (std::find(missing_.begin(), missing_.end(), file) == missing_.end()) missing_.push_back(file);
+      return nullptr;
+    }
+    try {
+      std::string text = read_file(path, kMaxSideFileBytes, "material library");
+      if (const auto nul = text.find('\0'); nul != std::string::npos)
+        throw UserError(SourcePos{path, line_of(text, nul)}, "holds a NUL byte; a material library is text");
+      if (text.empty() || text.back() != '\n') text += '\n';
+      auto* bytes = new std::uint8_t[text.size()];
+      std::memcpy(bytes, text.data(), text.size());
+      keep_statements(std::span(bytes, text.size()), kMtlStatements, "newmtl");
+      return new Assimp::MemoryIOStream(bytes, text.size(), true);  // the stream owns `bytes`
+    } catch (const UserError& e) {
+      if (!problem_) problem_ = e;
+      return nullptr;
+    }
   }
+  const std::optional<UserError>& problem() const { return problem_; }
+  // The names asked for that are not there (an mtllib naming a missing file).
+  const std::vector<std::string>& missing() const { return missing_; }
 
  private:
+  static int line_of(std::string_view text, std::size_t offset) {
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  }
   std::string place(const char* file) const {
     const fs::path p(file);
     return p.is_absolute() || folder_.empty() ? p.string() : (fs::path(folder_) / p).string();
   }
   std::string folder_;
+  std::optional<UserError> problem_;
+  std::vector<std::string> missing_;
 };
 
 void check_stl(std::span<const std::uint8_t> bytes, const std::string& name) {
@@ -238,19 +284,25 @@ Model read_with_assimp(std::span<const std::uint8_t> bytes, Format format, const
     bytes = obj_text;
   }
   Assimp::Importer importer;
-  importer.SetIOHandler(new FolderIO(fs::path(name).parent_path().string()));  // the importer owns it
+  auto* io = new FolderIO(fs::path(name).parent_path().string());
+  importer.SetIOHandler(io);  // the importer owns it
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = importer.ReadFileFromMemory(
       bytes.data(), bytes.size(),
       aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
           aiProcess_ValidateDataStructure,
       hint);
+  if (io->problem()) throw *io->problem();
   if (!scene) {
     std::string reason = importer.GetErrorString();
     std::replace(reason.begin(), reason.end(), '\n', ' ');
     fail(name, "cannot read it (" + std::string(reason.empty() ? "assimp gave no reason" : reason) + ")");
   }
-  return Converter(*scene, format, name).run();
+  Model model = Converter(*scene, format, name).run();
+  for (const std::string& file : io->missing())
+    model.warnings.push_back(name + ": warning: material library " + cg::quoted(file) +
+                             " not found; drawn without its materials");
+  return model;
 }
 
 }  // namespace cg::import::detail
