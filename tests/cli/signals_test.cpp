@@ -1,7 +1,8 @@
 // SIGTERM, SIGINT and SIGHUP in the middle of writing: the generator and the engine remove their
 // temporary files and end as the signal ends them; a file that was there before stays as it was,
-// and frames finished before the signal stay whole. SIGKILL: nothing is left either, because a
-// temporary is unnamed until it is complete.
+// and frames finished before the signal stay whole. SIGKILL too, which cannot be caught: a
+// temporary is unnamed until it is complete, so there is nothing to remove (where the file
+// system has unnamed files; ext4, XFS, Btrfs and tmpfs do).
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -111,16 +112,26 @@ int wait_for_signal(pid_t pid) {
   return -1;
 }
 
+// Whether `dir`'s file system has unnamed files (O_TMPFILE): only then can SIGKILL leave nothing.
+bool has_unnamed_files(const std::string& dir) {
+  const int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY, 0600);
+  if (fd < 0) return false;
+  ::close(fd);
+  return true;
+}
+
 class Signals : public ::testing::TestWithParam<int> {};
 
 TEST_P(Signals, generator_removes_its_temporary_and_keeps_the_old_output) {
   const int sig = GetParam();
   const std::string dir = cg::test::scratch_dir("signals_generator_" + std::to_string(sig));
   const std::string log = dir + ".log";
+  if (sig == SIGKILL && !has_unnamed_files(dir)) GTEST_SKIP() << "this file system has no unnamed files (O_TMPFILE)";
   { std::ofstream(dir + "/big.3d.indexed") << "keep me\n"; }
   // About 480 MB of text: the temporary is there for seconds.
   const pid_t pid = start({CG_GENERATOR_EXE, "--indexed", "sphere", "1", "2000", "2000", "big.3d"}, dir, log);
-  ASSERT_TRUE(wait_for_temporary(pid, dir)) << "no temporary appeared while the generator ran: " << slurp(log);
+  // 8 MiB written: the temporary holds data when the signal comes.
+  ASSERT_TRUE(wait_for_temporary(pid, dir, 8ll << 20)) << "no temporary appeared while the generator ran: " << slurp(log);
   ASSERT_EQ(::kill(pid, sig), 0);
   EXPECT_EQ(wait_for_signal(pid), sig) << slurp(log);
   EXPECT_EQ(listing(dir), std::vector<std::string>{"big.3d.indexed"}) << "a temporary was left";
@@ -132,6 +143,7 @@ TEST_P(Signals, engine_removes_the_frame_it_was_writing_and_keeps_the_finished_o
   const int sig = GetParam();
   const std::string dir = cg::test::scratch_dir("signals_engine_" + std::to_string(sig));
   const std::string log = dir + ".log";
+  if (sig == SIGKILL && !has_unnamed_files(dir)) GTEST_SKIP() << "this file system has no unnamed files (O_TMPFILE)";
   fs::copy_file(cg::test::source_dir() + "/tests/bad_inputs/shared/tri.3d", dir + "/tri.3d");
   {
     std::ofstream(dir + "/scene.xml") << "<world><group><models><model file=\"tri.3d\"/></models></group></world>\n";
@@ -154,54 +166,13 @@ TEST_P(Signals, engine_removes_the_frame_it_was_writing_and_keeps_the_finished_o
   }
 }
 
-// SIGKILL cannot be caught: what is left is whatever was in the folder. The temporary is unnamed
-// until complete, so nothing is (where the file system has unnamed files; ext4, XFS, Btrfs and
-// tmpfs do).
-TEST(Sigkill, the_generator_killed_mid_write_leaves_the_old_output_and_nothing_else) {
-  const std::string dir = cg::test::scratch_dir("sigkill_generator");
-  const std::string log = dir + ".log";
-  {
-    const int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY, 0600);
-    if (fd < 0) GTEST_SKIP() << "this file system has no unnamed files (O_TMPFILE)";
-    ::close(fd);
+INSTANTIATE_TEST_SUITE_P(Each, Signals, ::testing::Values(SIGTERM, SIGINT, SIGHUP, SIGKILL), [](const auto& info) {
+  switch (info.param) {
+    case SIGTERM: return std::string("SIGTERM");
+    case SIGINT: return std::string("SIGINT");
+    case SIGHUP: return std::string("SIGHUP");
+    default: return std::string("SIGKILL");
   }
-  { std::ofstream(dir + "/big.3d.indexed") << "keep me\n"; }
-  const pid_t pid = start({CG_GENERATOR_EXE, "--indexed", "sphere", "1", "2000", "2000", "big.3d"}, dir, log);
-  // 8 MiB written: the temporary holds data when the process dies.
-  ASSERT_TRUE(wait_for_temporary(pid, dir, 8ll << 20)) << "the generator wrote no temporary: " << slurp(log);
-  ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  EXPECT_EQ(wait_for_signal(pid), SIGKILL) << slurp(log);
-  EXPECT_EQ(listing(dir), std::vector<std::string>{"big.3d.indexed"}) << "a temporary was left";
-  EXPECT_EQ(slurp(dir + "/big.3d.indexed"), "keep me\n");
-}
-
-TEST(Sigkill, the_engine_killed_mid_frame_leaves_only_whole_frames) {
-  if (std::string(CG_ENGINE_EXE).empty()) GTEST_SKIP() << "the engine is not built";
-  const std::string dir = cg::test::scratch_dir("sigkill_engine");
-  const std::string log = dir + ".log";
-  {
-    const int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY, 0600);
-    if (fd < 0) GTEST_SKIP() << "this file system has no unnamed files (O_TMPFILE)";
-    ::close(fd);
-  }
-  fs::copy_file(cg::test::source_dir() + "/tests/bad_inputs/shared/tri.3d", dir + "/tri.3d");
-  std::ofstream(dir + "/scene.xml") << "<world><group><models><model file=\"tri.3d\"/></models></group></world>\n";
-  const pid_t pid = start({CG_ENGINE_EXE, "scene.xml", "--headless", "--output", "f.png", "--frames", "50", "--size",
-                           "4096x4096"},
-                          dir, log);
-  ASSERT_TRUE(wait_for_temporary(pid, dir)) << "no temporary while the engine ran: " << slurp(log);
-  ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  EXPECT_EQ(wait_for_signal(pid), SIGKILL) << slurp(log);
-  EXPECT_FALSE(has_temporary(dir)) << ::testing::PrintToString(listing(dir));
-  for (const std::string& name : listing(dir)) {
-    if (name.starts_with("f_")) {
-      EXPECT_NO_THROW(cg::read_image(dir + "/" + name)) << name << " is not a whole PNG";
-    }
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(Each, Signals, ::testing::Values(SIGTERM, SIGINT, SIGHUP), [](const auto& info) {
-  return std::string(info.param == SIGTERM ? "SIGTERM" : info.param == SIGINT ? "SIGINT" : "SIGHUP");
 });
 
 }  // namespace
