@@ -96,14 +96,14 @@ found=0
 jobs_max=${FUZZ_JOBS:-1}
 running=0
 for t in "${targets[@]}"; do
+  if ((jobs_max > 1 && running >= jobs_max)); then
+    wait -n || found=1
+    running=$((running - 1))
+  fi
   echo "== $t: ${seconds}s$([ "${FUZZ_BUDGET:-wall}" = cpu ] && echo " of CPU") =="
   if ((jobs_max <= 1)); then
     fuzz_one "$t" || found=1
     continue
-  fi
-  if ((running >= jobs_max)); then
-    wait -n || found=1
-    running=$((running - 1))
   fi
   fuzz_one "$t" &
   running=$((running + 1))
