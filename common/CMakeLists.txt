@@ -31,6 +31,25 @@ target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generate
 # let through, so that fuzzing reaches the out-of-bounds accesses that matter.
 set_source_files_properties(src/stb_decoder.cpp PROPERTIES COMPILE_OPTIONS
   "-w;$<$<BOOL:${CG_SANITIZE}>:-fno-sanitize=shift,signed-integer-overflow,nonnull-attribute>")
+# Debian 12's stb_image (2.27) turns a JPEG Huffman code that maps to no symbol into a symbol
+# index from uninitialised table entries, and reads far outside its tables with it (found by
+# fuzz_image_file: index -2030731; it needs a heap that earlier images left dirty). stb_image
+# 2.28 returns an error there. The decoder is built from a copy of the packaged header with that
+# check added; a header without the line (a later stb) is used as it is.
+find_file(CG_STB_IMAGE_HEADER stb/stb_image.h REQUIRED)
+file(READ "${CG_STB_IMAGE_HEADER}" stb_image_text)
+set(stb_huffman_line "   c = ((j->code_buffer >> (32 - k)) & stbi__bmask[k]) + h->delta[k];\n")
+string(FIND "${stb_image_text}" "${stb_huffman_line}" stb_huffman_at)
+if(stb_huffman_at GREATER -1 AND NOT stb_image_text MATCHES "symbol id out of bounds")
+  string(REPLACE "${stb_huffman_line}"
+    "${stb_huffman_line}   if (c < 0 || c >= 256) return -1; /* symbol id out of bounds (added by the cg build) */\n"
+    stb_image_text "${stb_image_text}")
+  file(WRITE "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h.new" "${stb_image_text}")
+  file(COPY_FILE "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h.new" "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h"
+    ONLY_IF_DIFFERENT)
+  set_property(SOURCE src/stb_decoder.cpp APPEND PROPERTY INCLUDE_DIRECTORIES "${CMAKE_BINARY_DIR}/stb-patched")
+  message(STATUS "stb_image: the JPEG Huffman bounds check added to a copy of ${CG_STB_IMAGE_HEADER}")
+endif()
 find_package(Threads REQUIRED)
 find_package(fmt REQUIRED)  # Dragonbox: shortest float text (float_text.cpp); header-only: one
                             # shared library fewer to load in every generator run
