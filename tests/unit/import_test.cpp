@@ -138,6 +138,12 @@ TEST(ImportMtl, statements_this_toolchain_does_not_use_are_ignored) {
   EXPECT_NEAR(m.materials.at(static_cast<std::size_t>(m.parts[0].material)).colour.diffuse.g, 1.0f, 1e-6f);
 }
 
+TEST(ImportMtl, a_library_of_a_few_bytes_is_read) {
+  const auto m = cg::import::read_model(obj_with_library("import_mtl_short", "newmtl a\nKd 0 1 0"), Format::kObj);
+  ASSERT_GE(m.parts.at(0).material, 0);
+  EXPECT_NEAR(m.materials.at(static_cast<std::size_t>(m.parts[0].material)).colour.diffuse.g, 1.0f, 1e-6f);
+}
+
 TEST(ImportMtl, a_missing_library_is_a_warning_and_the_model_reads) {
   const std::string obj = obj_with_library("import_mtl_missing", "");
   fs::remove(fs::path(obj).parent_path() / "m.mtl");

@@ -56,7 +56,8 @@ void keep_statements(std::span<std::uint8_t> out, const std::string_view (&kept)
     const bool drop = !keyword.empty() && keyword[0] != '#' &&
                       (!opened || std::find(std::begin(kept), std::end(kept), keyword) == std::end(kept));
     if (drop) out[start] = '#';
-    while (end < out.size() && out[end] != '\n') ++end;
+    // assimp ends a line at '\r' as well as '\n' (a lone '\r' starts a statement of its own).
+    while (end < out.size() && out[end] != '\n' && out[end] != '\r') ++end;
     i = end + 1;
   }
 }
@@ -74,7 +75,7 @@ constexpr std::uint64_t kMaxSideFileBytes = std::uint64_t{1} << 30;  // a materi
 // text (a NUL byte refuses it), ends with a line break, and keeps only kMtlStatements from its
 // first "newmtl" on. A library
 // that cannot be read is recorded (problem()) for the caller to report, and one that is not
-// there too (missing()), for a warning: assimp itself would go on without it, saying nothing.
+// there too (missing()), for a warning; assimp gets an empty library for either.
 class FolderIO : public Assimp::DefaultIOSystem {
  public:
   explicit FolderIO(std::string folder) : folder_(std::move(folder)) {}
@@ -86,20 +87,21 @@ class FolderIO : public Assimp::DefaultIOSystem {
     if (!fs::exists(path, error)) {
       // assimp asks more than once for the same library.
       if (std::find(missing_.begin(), missing_.end(), file) == missing_.end()) missing_.push_back(file);
-      return nullptr;
+      return empty_library();
     }
     try {
       std::string text = read_file(path, kMaxSideFileBytes, "material library");
       if (const auto nul = text.find('\0'); nul != std::string::npos)
         throw UserError(SourcePos{path, line_of(text, nul)}, "holds a NUL byte; a material library is text");
       if (text.empty() || text.back() != '\n') text += '\n';
+      if (text.size() < 16) text += "# (padding: assimp refuses a library under 16 bytes)\n";
       auto* bytes = new std::uint8_t[text.size()];
       std::memcpy(bytes, text.data(), text.size());
       keep_statements(std::span(bytes, text.size()), kMtlStatements, "newmtl");
       return new Assimp::MemoryIOStream(bytes, text.size(), true);  // the stream owns `bytes`
     } catch (const UserError& e) {
       if (!problem_) problem_ = e;
-      return nullptr;
+      return empty_library();
     }
   }
   const std::optional<UserError>& problem() const { return problem_; }
@@ -107,6 +109,13 @@ class FolderIO : public Assimp::DefaultIOSystem {
   const std::vector<std::string>& missing() const { return missing_; }
 
  private:
+  // What assimp gets for a library that is missing or refused (reported by the caller): an empty
+  // one. assimp's own path for a library it cannot open crashed on an odd OBJ (fuzz_obj_mtl).
+  static Assimp::IOStream* empty_library() {
+    // A comment, not nothing: assimp refuses a library under 16 bytes ("File is too small").
+    static constexpr std::string_view kEmpty = "# no material library here\n";
+    return new Assimp::MemoryIOStream(reinterpret_cast<const std::uint8_t*>(kEmpty.data()), kEmpty.size(), false);
+  }
   static int line_of(std::string_view text, std::size_t offset) {
     return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
   }
