@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -102,6 +103,13 @@ std::string obj_with_library(const std::string& folder, const std::string& mtl) 
   return dir + "/m.obj";
 }
 
+// The diffuse colour of the material of `part` (which must have one).
+glm::vec3 diffuse_of(const cg::import::Model& m, std::size_t part) {
+  const int material = m.parts.at(part).material;
+  if (material < 0) throw std::out_of_range("the part has no material");
+  return m.materials.at(static_cast<std::size_t>(material)).colour.diffuse;
+}
+
 std::string texture_of(const cg::import::Model& m, std::size_t part) {
   const int material = m.parts.at(part).material;
   if (material < 0) return "(no material)";
@@ -117,7 +125,7 @@ TEST(ImportMtl, texture_options_are_read_past_to_the_file_name) {
   ASSERT_EQ(m.parts.size(), 2u);
   EXPECT_EQ(texture_of(m, 0), "a.png");
   EXPECT_EQ(texture_of(m, 1), "b.png");
-  EXPECT_NEAR(m.materials.at(static_cast<std::size_t>(m.parts[1].material)).colour.diffuse.b, 1.0f, 1e-6f);
+  EXPECT_NEAR(diffuse_of(m, 1).b, 1.0f, 1e-6f);
 }
 
 TEST(ImportMtl, a_texture_statement_without_a_file_name_or_before_any_material_is_left_out) {
@@ -135,13 +143,12 @@ TEST(ImportMtl, statements_this_toolchain_does_not_use_are_ignored) {
                                             "norm\ndisp\nPr 1\nnewmtl b\nKd 0 0 1\n"),
       Format::kObj);
   ASSERT_EQ(m.parts.size(), 2u);
-  EXPECT_NEAR(m.materials.at(static_cast<std::size_t>(m.parts[0].material)).colour.diffuse.g, 1.0f, 1e-6f);
+  EXPECT_NEAR(diffuse_of(m, 0).g, 1.0f, 1e-6f);
 }
 
 TEST(ImportMtl, a_library_of_a_few_bytes_is_read) {
   const auto m = cg::import::read_model(obj_with_library("import_mtl_short", "newmtl a\nKd 0 1 0"), Format::kObj);
-  ASSERT_GE(m.parts.at(0).material, 0);
-  EXPECT_NEAR(m.materials.at(static_cast<std::size_t>(m.parts[0].material)).colour.diffuse.g, 1.0f, 1e-6f);
+  EXPECT_NEAR(diffuse_of(m, 0).g, 1.0f, 1e-6f);
 }
 
 TEST(ImportMtl, a_missing_library_is_a_warning_and_the_model_reads) {

@@ -73,9 +73,9 @@ constexpr std::uint64_t kMaxSideFileBytes = std::uint64_t{1} << 30;  // a materi
 // Files the model names (an OBJ's .mtl) are opened relative to the model's folder, read only,
 // whole and only when of a sane size, and handed to assimp from memory: a material library is
 // text (a NUL byte refuses it), ends with a line break, and keeps only kMtlStatements from its
-// first "newmtl" on. A library
-// that cannot be read is recorded (problem()) for the caller to report, and one that is not
-// there too (missing()), for a warning; assimp gets an empty library for either.
+// first "newmtl" on. A library that cannot be read is recorded (problem()) for the caller to
+// report, and one that is not there too (missing()), for a warning; assimp gets an empty
+// library for either.
 class FolderIO : public Assimp::DefaultIOSystem {
  public:
   explicit FolderIO(std::string folder) : folder_(std::move(folder)) {}
