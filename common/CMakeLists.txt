@@ -31,24 +31,37 @@ target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generate
 # let through, so that fuzzing reaches the out-of-bounds accesses that matter.
 set_source_files_properties(src/stb_decoder.cpp PROPERTIES COMPILE_OPTIONS
   "-w;$<$<BOOL:${CG_SANITIZE}>:-fno-sanitize=shift,signed-integer-overflow,nonnull-attribute>")
-# Debian 12's stb_image (2.27) turns a JPEG Huffman code that maps to no symbol into a symbol
-# index from uninitialised table entries, and reads far outside its tables with it (found by
-# fuzz_image_file: index -2030731; it needs a heap that earlier images left dirty). stb_image
-# 2.28 returns an error there. The decoder is built from a copy of the packaged header with that
-# check added; a header without the line (a later stb) is used as it is.
+# Debian 12's stb_image (2.27) decodes a JPEG Huffman code that maps to no symbol from table
+# entries it never wrote: it read far outside its tables (fuzz_image_file: index -2030731), and,
+# with only upstream 2.28's symbol-index check added, its assertion then indexed a 17-entry mask
+# table with a stray size byte (index 255) or, in any build, failed and aborted. Both need a heap
+# that earlier images left dirty, so one image alone decodes cleanly. The decoder is built from a
+# copy of the packaged header with two edits: the unused entries of a table's size list are zeroed
+# when it is built, and a code whose symbol is not one of that code's length is a decode error (the
+# assertion's condition, checked first; it holds for every code of a valid table). A header in
+# which either line is missing (another stb version) is used as it is, with a warning.
 find_file(CG_STB_IMAGE_HEADER stb/stb_image.h REQUIRED)
 file(READ "${CG_STB_IMAGE_HEADER}" stb_image_text)
-set(stb_huffman_line "   c = ((j->code_buffer >> (32 - k)) & stbi__bmask[k]) + h->delta[k];\n")
-string(FIND "${stb_image_text}" "${stb_huffman_line}" stb_huffman_at)
-if(stb_huffman_at GREATER -1 AND NOT stb_image_text MATCHES "symbol id out of bounds")
-  string(REPLACE "${stb_huffman_line}"
-    "${stb_huffman_line}   if (c < 0 || c >= 256) return -1; /* symbol id out of bounds (added by the cg build) */\n"
+set(stb_size_list_end "   h->size[k] = 0;\n")
+set(stb_huffman_assert
+  "   STBI_ASSERT((((j->code_buffer) >> (32 - h->size[c])) & stbi__bmask[h->size[c]]) == h->code[c]);\n")
+string(FIND "${stb_image_text}" "${stb_size_list_end}" stb_size_list_at)
+string(FIND "${stb_image_text}" "${stb_huffman_assert}" stb_huffman_at)
+if(stb_size_list_at GREATER -1 AND stb_huffman_at GREATER -1)
+  string(REPLACE "${stb_size_list_end}"
+    "   memset(h->size + k, 0, sizeof(h->size) - k); /* unused entries zeroed (cg build) */\n"
+    stb_image_text "${stb_image_text}")
+  string(REPLACE "${stb_huffman_assert}"
+    "   if (c < 0 || c >= 256 || h->size[c] != k) return -1; /* no symbol of this length (cg build) */\n${stb_huffman_assert}"
     stb_image_text "${stb_image_text}")
   file(WRITE "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h.new" "${stb_image_text}")
   file(COPY_FILE "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h.new" "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h"
     ONLY_IF_DIFFERENT)
   set_property(SOURCE src/stb_decoder.cpp APPEND PROPERTY INCLUDE_DIRECTORIES "${CMAKE_BINARY_DIR}/stb-patched")
-  message(STATUS "stb_image: the JPEG Huffman bounds check added to a copy of ${CG_STB_IMAGE_HEADER}")
+  message(STATUS "stb_image: the JPEG Huffman checks added to a copy of ${CG_STB_IMAGE_HEADER}")
+else()
+  message(WARNING "stb_image: ${CG_STB_IMAGE_HEADER} is not the version the JPEG Huffman checks "
+    "were written for; it is used unchanged")
 endif()
 find_package(Threads REQUIRED)
 find_package(fmt REQUIRED)  # Dragonbox: shortest float text (float_text.cpp); header-only: one
