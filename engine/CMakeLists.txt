@@ -32,6 +32,7 @@ add_library(cg_engine_core STATIC
   export/assets_export.cpp
   export/scene_export.cpp
   cull/frustum.cpp
+  cull/sphere_tree.cpp
   output/png_sequence.cpp
   output/background_sink.cpp
   output/output_names.cpp

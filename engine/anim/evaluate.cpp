@@ -87,6 +87,13 @@ Animator::Animator(const scene::Scene& scene) : scene_(scene) {
   }
   first_step_.push_back(static_cast<std::uint32_t>(steps_.size()));
   group_world_.resize(scene.groups.size());
+  group_moves_.resize(scene.groups.size());
+  for (std::size_t g = 0; g < scene.groups.size(); ++g) {
+    const int parent = scene.groups[g].parent;
+    bool moves = parent >= 0 && group_moves_[static_cast<std::size_t>(parent)];
+    for (std::uint32_t k = first_step_[g]; k < first_step_[g + 1]; ++k) moves = moves || steps_[k].timed != nullptr;
+    group_moves_[g] = moves;
+  }
   for (const scene::Group& group : scene.groups) {
     model_count_ += group.models.size();
     for (const scene::Transform& tr : group.transforms)
@@ -185,8 +192,9 @@ void Animator::evaluate(double t, Frame& out) {
       }
     }
     group_world_[g] = m;
+    const bool moves = group_moves_[g];
     for (const scene::Model& model : group.models)
-      out.items.push_back({m, model.mesh, model.texture, &model.material, &model, g});
+      out.items.push_back({m, model.mesh, model.texture, &model.material, &model, g, moves});
   }
 }
 

@@ -19,6 +19,9 @@ struct DrawItem {
   const scene::Material* material = nullptr;  // points into the Scene; valid while it lives
   const scene::Model* model = nullptr;        // likewise
   std::size_t group = 0;
+  // False only where an Animator found no timed transform on the group's path from the root:
+  // `world` is then the same at every t (the renderer keeps such models in a culling tree).
+  bool moves = true;
 };
 
 // A Catmull-Rom path to draw: its points are in the space of `world` (the group's frame just
@@ -64,6 +67,7 @@ class Animator {
   std::vector<std::uint32_t> first_step_;  // group g's steps are [first_step_[g], first_step_[g + 1])
   std::vector<PathFrames> path_frames_;  // one per aligned path, integrated once
   MappedVector<glm::mat4> group_world_;
+  std::vector<bool> group_moves_;        // a timed transform on the path from the root
   std::size_t model_count_ = 0;  // what one frame holds: evaluate() reserves it
   std::size_t path_count_ = 0;
 };

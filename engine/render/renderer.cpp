@@ -116,11 +116,34 @@ void Renderer::draw_paths(const anim::Frame& frame, const glm::mat4& view) {
   glLoadMatrixf(glm::value_ptr(view));
 }
 
+void Renderer::mark_visible(const anim::Frame& frame, const cull::Frustum& frustum) {
+  const std::size_t n = frame.items.size();
+  if (!tree_ || tree_items_ != n) {
+    // The first frame (of this scene: every frame is) names the models that never move; their
+    // world spheres hold for every later frame.
+    std::vector<cull::TreeEntry> entries;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!frame.items[i].moves)
+        entries.push_back({static_cast<std::uint32_t>(i), cull::transformed(mesh_spheres_[frame.items[i].mesh],
+                                                                            frame.items[i].world)});
+    tree_ = std::make_unique<cull::SphereTree>(std::move(entries));
+    tree_items_ = n;
+    tested_alone_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      if (!tree_->held(static_cast<std::uint32_t>(i))) tested_alone_.push_back(static_cast<std::uint32_t>(i));
+  }
+  visible_.assign(n / 64 + 1, 0);
+  tree_->visible(frustum, visible_);
+  for (std::uint32_t i : tested_alone_) {
+    const anim::DrawItem& item = frame.items[i];
+    if (!frustum.outside(mesh_spheres_[item.mesh], item.world)) visible_[i / 64] |= std::uint64_t{1} << (i % 64);
+  }
+}
+
 FrameStats Renderer::draw_models(const anim::Frame& frame, const ViewSetup& view_setup,
                                  const RenderOptions& options, bool lit) {
   FrameStats stats;
   const glm::mat4& view = view_setup.view;
-  const cull::Frustum frustum(view_setup.projection * view);
   if (lit) glEnable(GL_LIGHTING);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   // State changes are the per-model cost: set material, colour and texture only when they differ
@@ -129,13 +152,7 @@ FrameStats Renderer::draw_models(const anim::Frame& frame, const ViewSetup& view
   const scene::Material* last_material = nullptr;
   glm::vec3 last_colour(-1.0f);
   int last_texture = -2;
-  for (const anim::DrawItem& item : frame.items) {
-    // Before any state is set, so the next drawn model still sets what it needs.
-    if (options.frustum_culling &&
-        frustum.outside(mesh_spheres_[item.mesh], item.world)) {
-      ++stats.models_culled;
-      continue;
-    }
+  auto draw_item = [&](const anim::DrawItem& item) {
     const scene::Material& m = *item.material;
     const bool textured = options.textures && item.texture >= 0;
     if (lit) {
@@ -168,6 +185,28 @@ FrameStats Renderer::draw_models(const anim::Frame& frame, const ViewSetup& view
     mesh.draw();
     ++stats.models_drawn, ++stats.draw_calls;
     stats.triangles += mesh.triangle_count();
+  };
+  // Draws frame.items[order(k)] for k in [0, count). A model's item and material are far apart
+  // in memory and, after a draw call, out of the cache: they are fetched a model or two ahead.
+  auto draw_in_turn = [&](std::size_t count, auto order) {
+    for (std::size_t k = 0; k < count; ++k) {
+      if (k + 2 < count) __builtin_prefetch(&frame.items[order(k + 2)]);
+      if (k + 1 < count) __builtin_prefetch(frame.items[order(k + 1)].material);
+      draw_item(frame.items[order(k)]);
+    }
+  };
+  if (options.frustum_culling) {
+    // The models in view, drawn in the frame's order: the same models, in the same order, as
+    // testing each against the frustum, so culling never changes the picture.
+    mark_visible(frame, cull::Frustum(view_setup.projection * view));
+    drawn_.clear();
+    for (std::size_t word = 0; word < visible_.size(); ++word)
+      for (std::uint64_t bits = visible_[word]; bits != 0; bits &= bits - 1)
+        drawn_.push_back(static_cast<std::uint32_t>(64 * word + static_cast<std::size_t>(__builtin_ctzll(bits))));
+    draw_in_turn(drawn_.size(), [&](std::size_t k) { return drawn_[k]; });
+    stats.models_culled = frame.items.size() - stats.models_drawn;
+  } else {
+    draw_in_turn(frame.items.size(), [](std::size_t k) { return k; });
   }
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);

@@ -81,6 +81,38 @@ TEST(FrustumCulling, never_changes_the_golden_scenes_pictures) {
   fs::remove_all(folder);
 }
 
+TEST(FrustumCulling, never_changes_a_field_of_models_that_never_move) {
+  // 1 600 boxes and spheres in a grid, most of them still (the renderer's culling tree holds
+  // those), every tenth row spinning, with nested groups: far more models than a tree's leaf.
+  const std::string folder = cg::test::scratch_dir("culling_field");
+  cg::test::write_test_models(folder);
+  std::string groups;
+  for (int row = 0; row < 40; ++row) {
+    groups += "<group><transform><translate x=\"0\" y=\"0\" z=\"" + std::to_string(row * 3 - 60) + "\"/>";
+    if (row % 10 == 3) groups += "<rotate time=\"4\" x=\"0\" y=\"1\" z=\"0\"/>";
+    groups += "</transform>";
+    for (int col = 0; col < 40; ++col)
+      groups += "<group><transform><translate x=\"" + std::to_string(col * 3 - 60) +
+                "\" y=\"0\" z=\"0\"/></transform><models><model file=\"" +
+                ((row + col) % 2 ? "box.3d" : "sphere.3d") + "\"/></models></group>";
+    groups += "</group>";
+  }
+  const std::string path = folder + "/field.xml";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fprintf(f,
+               "<world><window width=\"200\" height=\"150\"/><camera><position x=\"80\" y=\"40\" z=\"80\"/>"
+               "<lookAt x=\"0\" y=\"0\" z=\"0\"/><up x=\"0\" y=\"1\" z=\"0\"/>"
+               "<projection fov=\"60\" near=\"1\" far=\"400\"/></camera>"
+               "<lights><light type=\"directional\" dirx=\"0.3\" diry=\"1\" dirz=\"0.5\"/></lights>%s</world>\n",
+               groups.c_str());
+  std::fclose(f);
+  const auto scene = cg::scene::load_scene(path);
+  const Compared r = compare(scene, 200, 150, {0.0, 1.3}, "field.xml");
+  EXPECT_GT(r.culled, 10000u) << "the cameras must leave much of the field out of view";
+  fs::remove_all(folder);
+}
+
 TEST(FrustumCulling, never_changes_the_demos_pictures) {
   const fs::path examples = fs::path(cg::test::binary_dir()) / "examples";
   if (!fs::exists(examples / "planet.3d")) GTEST_SKIP() << "the demo's models are not built in " << examples;
