@@ -31,29 +31,39 @@ target_include_directories(cg_common PUBLIC include ${CMAKE_BINARY_DIR}/generate
 # let through, so that fuzzing reaches the out-of-bounds accesses that matter.
 set_source_files_properties(src/stb_decoder.cpp PROPERTIES COMPILE_OPTIONS
   "-w;$<$<BOOL:${CG_SANITIZE}>:-fno-sanitize=shift,signed-integer-overflow,nonnull-attribute>")
-# Debian 12's stb_image (2.27) decodes a JPEG Huffman code that maps to no symbol from table
-# entries it never wrote: it read far outside its tables (fuzz_image_file: index -2030731), and,
-# with only upstream 2.28's symbol-index check added, its assertion then indexed a 17-entry mask
-# table with a stray size byte (index 255) or, in any build, failed and aborted. Both need a heap
-# that earlier images left dirty, so one image alone decodes cleanly. The decoder is built from a
-# copy of the packaged header with two edits: the unused entries of a table's size list are zeroed
-# when it is built, and a code whose symbol is not one of that code's length is a decode error (the
-# assertion's condition, checked first; it holds for every code of a valid table). A header in
-# which either line is missing (another stb version) is used as it is, with a warning.
+# Debian 12's stb_image (2.27) decodes a JPEG scan with whatever Huffman table it names, and one
+# the file never defined is the memory of an earlier image: fuzz_image_file found three reads
+# outside its tables that way (a symbol index of -2030731; a 17-entry mask indexed with a stray
+# size byte, 255; the code-length search running past its 18 limits). The cause is refused before
+# decoding (image_header.cpp: a baseline scan uses both tables of every component, whatever its
+# spectral range). As defence in depth the decoder is also built from a copy of the packaged header
+# with three edits, none of which changes the decoding of a valid table: a table's unused size
+# entries are zeroed when it is built, the code-length search stops at its last length, and a code
+# whose symbol is not of that code's length is a decode error (the assertion's condition, checked
+# first). A header in which any edited line is missing (another stb version) is used as it is,
+# with a warning.
 find_file(CG_STB_IMAGE_HEADER stb/stb_image.h REQUIRED)
 file(READ "${CG_STB_IMAGE_HEADER}" stb_image_text)
-set(stb_size_list_end "   h->size[k] = 0;\n")
+set(stb_edits_found TRUE)
+# stb_edit(FIND REPLACE): replaces the one line FIND of the header's text with REPLACE.
+function(stb_edit find replace)
+  string(FIND "${stb_image_text}" "${find}" at)
+  if(at EQUAL -1)
+    set(stb_edits_found FALSE PARENT_SCOPE)
+  else()
+    string(REPLACE "${find}" "${replace}" edited "${stb_image_text}")
+    set(stb_image_text "${edited}" PARENT_SCOPE)
+  endif()
+endfunction()
+stb_edit("   h->size[k] = 0;\n"
+  "   memset(h->size + k, 0, sizeof(h->size) - k); /* unused entries zeroed (cg build) */\n")
+stb_edit("   for (k=FAST_BITS+1 ; ; ++k)\n"
+  "   for (k=FAST_BITS+1 ; k < 17; ++k) /* stops at the last length (cg build) */\n")
 set(stb_huffman_assert
   "   STBI_ASSERT((((j->code_buffer) >> (32 - h->size[c])) & stbi__bmask[h->size[c]]) == h->code[c]);\n")
-string(FIND "${stb_image_text}" "${stb_size_list_end}" stb_size_list_at)
-string(FIND "${stb_image_text}" "${stb_huffman_assert}" stb_huffman_at)
-if(stb_size_list_at GREATER -1 AND stb_huffman_at GREATER -1)
-  string(REPLACE "${stb_size_list_end}"
-    "   memset(h->size + k, 0, sizeof(h->size) - k); /* unused entries zeroed (cg build) */\n"
-    stb_image_text "${stb_image_text}")
-  string(REPLACE "${stb_huffman_assert}"
-    "   if (c < 0 || c >= 256 || h->size[c] != k) return -1; /* no symbol of this length (cg build) */\n${stb_huffman_assert}"
-    stb_image_text "${stb_image_text}")
+stb_edit("${stb_huffman_assert}"
+  "   if (c < 0 || c >= 256 || h->size[c] != k) return -1; /* no symbol of this length (cg build) */\n${stb_huffman_assert}")
+if(stb_edits_found)
   file(WRITE "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h.new" "${stb_image_text}")
   file(COPY_FILE "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h.new" "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h"
     ONLY_IF_DIFFERENT)

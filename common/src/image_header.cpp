@@ -203,9 +203,11 @@ std::string huffman_tables_problem(const Bytes& b, U64 at, U64 length, bool defi
 }
 
 // A scan's tables: stb_image 2.27 decodes with whatever table a scan names, and one the file never
-// defined is uninitialised memory (its assertion fails, or it reads garbage). Empty when every
-// table the scan uses was defined before it.
-std::string scan_tables_problem(const Bytes& b, U64 at, const bool defined[2][4]) {
+// defined is uninitialised memory (its assertion fails, or it reads past its tables). Empty when
+// every table the scan uses was defined before it. A baseline scan uses both tables of each of its
+// components, whatever its spectral range says; a progressive one only the DC table in a first DC
+// scan, and only the AC table in an AC scan.
+std::string scan_tables_problem(const Bytes& b, U64 at, const bool defined[2][4], bool progressive) {
   unsigned char header[1 + 4 * 2 + 3];
   std::memset(header, 0, sizeof header);
   if (at < b.size) b.read(at, header, static_cast<std::size_t>(std::min<U64>(sizeof header, b.size - at)));
@@ -216,9 +218,10 @@ std::string scan_tables_problem(const Bytes& b, U64 at, const bool defined[2][4]
   for (unsigned k = 0; k < components; ++k) {
     const unsigned dc = header[2 + 2 * k] >> 4, ac = header[2 + 2 * k] & 15;
     if (dc > 3 || ac > 3) return {};  // stb refuses it itself
-    if (first == 0 && high == 0 && !defined[0][dc])
+    const bool uses_dc = !progressive || (first == 0 && high == 0), uses_ac = !progressive || last > 0;
+    if (uses_dc && !defined[0][dc])
       return "a scan uses DC Huffman table " + std::to_string(dc) + ", which the file never defined (corrupt)";
-    if (last > 0 && !defined[1][ac])
+    if (uses_ac && !defined[1][ac])
       return "a scan uses AC Huffman table " + std::to_string(ac) + ", which the file never defined (corrupt)";
   }
   return {};
@@ -233,6 +236,7 @@ Header jpeg(const Bytes& b) {
   Header frame;  // set once the frame header is read
   std::uint64_t scans = 0;
   bool tables[2][4] = {};  // Huffman tables defined so far: [DC or AC][id]
+  bool progressive = false;  // the frame header is SOF2
   U64 at = 2;
   for (int segment = 0;; ++segment) {
     if (segment == 1000000) return unsupported("JPEG", "more than a million marker segments (corrupt)");
@@ -266,6 +270,7 @@ Header jpeg(const Bytes& b) {
                                    "baseline or progressive JPEG, or as PNG");
       if (!b.get(at + 2, s, 8)) return unsupported("JPEG", "the file ends inside its frame header (truncated)");
       frame.format = "JPEG";
+      progressive = marker == 0xC2;
       frame.height = be16(s + 3);
       frame.width = be16(s + 5);
       if (frame.height == 0)
@@ -277,7 +282,7 @@ Header jpeg(const Bytes& b) {
       if (!why.empty()) return unsupported("JPEG", why);
     }
     if (marker == 0xDA) {
-      const std::string why = scan_tables_problem(b, at + 4, tables);
+      const std::string why = scan_tables_problem(b, at + 4, tables, progressive);
       if (!why.empty()) return unsupported("JPEG", why);
     }
     at += 2 + length;

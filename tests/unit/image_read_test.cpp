@@ -151,4 +151,24 @@ TEST_F(ImageRead, inputs_known_to_break_the_decoder_are_refused_first) {
   EXPECT_THAT(error_of(write("dht.jpg", jpg)), HasSubstr("JPEG: a Huffman table claims 4080 codes, more than 256"));
 }
 
+// A baseline scan decodes every component with its DC and its AC table, whatever its spectral
+// range claims: one naming an AC table the file never defined, behind a range of 0 to 0 (what a
+// progressive DC scan has), made stb_image read a table of uninitialised memory (found three times
+// by fuzz_image_file, as reads outside three of its tables).
+TEST_F(ImageRead, a_baseline_scan_naming_an_undefined_table_is_refused_whatever_its_range) {
+  ASSERT_TRUE(stbi_write_jpg(path("ok.jpg").c_str(), 8, 6, 3, rgb_.data(), 90));
+  std::ifstream in(path("ok.jpg"), std::ios::binary);
+  const std::string jpg((std::istreambuf_iterator<char>(in)), {});
+  const std::size_t sos = jpg.find("\xff\xda");
+  ASSERT_NE(sos, std::string::npos);
+  ASSERT_EQ(jpg[sos + 4], '\x03') << "three components";
+  std::string bad = jpg;
+  bad[sos + 10] = '\x12';  // the third component: DC table 1, AC table 2 (never defined)
+  EXPECT_THAT(error_of(write("ac.jpg", bad)), HasSubstr("JPEG: a scan uses AC Huffman table 2, which the file never defined"));
+  bad[sos + 12] = '\x00';  // spectral range 0 to 0
+  EXPECT_THAT(error_of(write("dc_range.jpg", bad)), HasSubstr("a scan uses AC Huffman table 2, which the file never defined"));
+  bad[sos + 10] = '\x21';  // DC table 2 (never defined), AC table 1
+  EXPECT_THAT(error_of(write("dc.jpg", bad)), HasSubstr("a scan uses DC Huffman table 2, which the file never defined"));
+}
+
 }  // namespace
