@@ -42,6 +42,10 @@ constexpr std::string_view kMtlStatements[] = {"newmtl", "Ka", "Kd", "Ks", "Ke",
 // With `opener`, every statement before the first `opener` statement is dropped too: assimp 5.2
 // writes an MTL's "map_Kd" before any "newmtl" into a material that does not exist (a SEGV
 // found by fuzz_obj_mtl).
+// Where assimp's parsers end a line (ParsingUtils.h, IsLineEnd): a lone '\r' or a form feed
+// starts a statement of its own, as a '\n' does.
+bool ends_line(std::uint8_t c) { return c == '\n' || c == '\r' || c == '\f' || c == '\0'; }
+
 template <std::size_t N>
 void keep_statements(std::span<std::uint8_t> out, const std::string_view (&kept)[N], std::string_view opener = {}) {
   bool opened = opener.empty();
@@ -50,14 +54,13 @@ void keep_statements(std::span<std::uint8_t> out, const std::string_view (&kept)
     std::size_t start = i;
     while (start < out.size() && (out[start] == ' ' || out[start] == '\t')) ++start;
     std::size_t end = start;
-    while (end < out.size() && out[end] != ' ' && out[end] != '\t' && out[end] != '\n' && out[end] != '\r') ++end;
+    while (end < out.size() && out[end] != ' ' && out[end] != '\t' && !ends_line(out[end])) ++end;
     const std::string_view keyword(reinterpret_cast<const char*>(out.data()) + start, end - start);
     if (keyword == opener) opened = true;
     const bool drop = !keyword.empty() && keyword[0] != '#' &&
                       (!opened || std::find(std::begin(kept), std::end(kept), keyword) == std::end(kept));
     if (drop) out[start] = '#';
-    // assimp ends a line at '\r' as well as '\n' (a lone '\r' starts a statement of its own).
-    while (end < out.size() && out[end] != '\n' && out[end] != '\r') ++end;
+    while (end < out.size() && !ends_line(out[end])) ++end;
     i = end + 1;
   }
 }
