@@ -22,10 +22,6 @@ bool finite(const Sphere& s) {
 
 float l1(const glm::vec3& v) { return std::abs(v.x) + std::abs(v.y) + std::abs(v.z); }
 
-void mark(std::vector<std::uint64_t>& marks, std::uint32_t item) {
-  marks[item / 64] |= std::uint64_t{1} << (item % 64);
-}
-
 }  // namespace
 
 SphereTree::SphereTree(std::vector<TreeEntry> entries) {
@@ -37,7 +33,7 @@ SphereTree::SphereTree(std::vector<TreeEntry> entries) {
   std::uint32_t largest = 0;
   for (const TreeEntry& e : entries_) largest = std::max(largest, e.item);
   held_.assign(largest / 64 + 1, 0);
-  for (const TreeEntry& e : entries_) mark(held_, e.item);
+  for (const TreeEntry& e : entries_) set_mark(held_, e.item);
   nodes_.reserve(2 * (entries_.size() / kLeafEntries + 1));
   nodes_.emplace_back();
   build(0, 0, static_cast<std::uint32_t>(entries_.size()));
@@ -80,10 +76,13 @@ void SphereTree::build(std::uint32_t node, std::uint32_t first, std::uint32_t co
 void SphereTree::visible(const Frustum& frustum, std::vector<std::uint64_t>& marks) const {
   if (nodes_.empty()) return;
   const std::array<glm::vec4, 6>& planes = frustum.planes();
-  std::vector<std::uint32_t> stack{0};
-  while (!stack.empty()) {
-    const Node& node = nodes_[stack.back()];
-    stack.pop_back();
+  // Depth first; a median split keeps the depth under 32 for any 32-bit count of entries, and
+  // the stack holds at most one node a level beside the one on top.
+  std::array<std::uint32_t, 64> stack;
+  std::size_t size = 0;
+  stack[size++] = 0;
+  while (size > 0) {
+    const Node& node = nodes_[stack[--size]];
     const glm::vec3& c = node.bounds.centre;
     const float r = node.bounds.radius;
     bool inside = true, outside = false;
@@ -99,13 +98,13 @@ void SphereTree::visible(const Frustum& frustum, std::vector<std::uint64_t>& mar
     if (outside) continue;
     const auto first = entries_.begin() + node.first, end = first + node.count;
     if (inside) {
-      for (auto e = first; e != end; ++e) mark(marks, e->item);
+      for (auto e = first; e != end; ++e) set_mark(marks, e->item);
     } else if (node.left == 0) {
       for (auto e = first; e != end; ++e)
-        if (!frustum.outside(e->sphere)) mark(marks, e->item);
+        if (!frustum.outside(e->sphere)) set_mark(marks, e->item);
     } else {
-      stack.push_back(node.left + 1);
-      stack.push_back(node.left);
+      stack[size++] = node.left + 1;
+      stack[size++] = node.left;
     }
   }
 }

@@ -16,6 +16,11 @@
 
 namespace cg::cull {
 
+// Sets bit `item` of a list of marks (bit i is marks[i / 64] >> (i % 64)).
+inline void set_mark(std::vector<std::uint64_t>& marks, std::uint32_t item) {
+  marks[item / 64] |= std::uint64_t{1} << (item % 64);
+}
+
 struct TreeEntry {
   std::uint32_t item = 0;  // the caller's index (a frame's draw item)
   Sphere sphere;           // in world space
@@ -27,8 +32,8 @@ class SphereTree {
   // Holds every entry whose sphere is non-empty and finite; the rest are dropped (see held()).
   explicit SphereTree(std::vector<TreeEntry> entries);
 
-  // Sets bit `item` of `marks` (bit i is marks[i / 64] >> (i % 64)) for every held entry not
-  // outside `frustum`. `marks` must have room for every held item's bit.
+  // Sets the mark of `item` (set_mark) for every held entry not outside `frustum`. `marks` must
+  // have room for every held item's bit.
   void visible(const Frustum& frustum, std::vector<std::uint64_t>& marks) const;
 
   // Whether the tree holds item `item`, for the caller's loop over what it must test itself.

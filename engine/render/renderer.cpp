@@ -136,7 +136,7 @@ void Renderer::mark_visible(const anim::Frame& frame, const cull::Frustum& frust
   tree_->visible(frustum, visible_);
   for (std::uint32_t i : tested_alone_) {
     const anim::DrawItem& item = frame.items[i];
-    if (!frustum.outside(mesh_spheres_[item.mesh], item.world)) visible_[i / 64] |= std::uint64_t{1} << (i % 64);
+    if (!frustum.outside(mesh_spheres_[item.mesh], item.world)) cull::set_mark(visible_, i);
   }
 }
 
