@@ -39,13 +39,13 @@ namespace fs = std::filesystem;
 constexpr std::string_view kObjStatements[] = {"v", "vt", "vn", "f", "l", "p", "o", "g", "s", "usemtl", "mtllib"};
 constexpr std::string_view kMtlStatements[] = {"newmtl", "Ka", "Kd", "Ks", "Ke", "Ns", "map_Kd"};
 
-// With `opener`, every statement before the first `opener` statement is dropped too: assimp 5.2
-// writes an MTL's "map_Kd" before any "newmtl" into a material that does not exist (a SEGV
-// found by fuzz_obj_mtl).
 // Where assimp's parsers end a line (ParsingUtils.h, IsLineEnd): a lone '\r' or a form feed
 // starts a statement of its own, as a '\n' does.
 bool ends_line(std::uint8_t c) { return c == '\n' || c == '\r' || c == '\f' || c == '\0'; }
 
+// With `opener`, every statement before the first `opener` statement is dropped too: assimp 5.2
+// writes an MTL's "map_Kd" before any "newmtl" into a material that does not exist (a SEGV
+// found by fuzz_obj_mtl).
 template <std::size_t N>
 void keep_statements(std::span<std::uint8_t> out, const std::string_view (&kept)[N], std::string_view opener = {}) {
   bool opened = opener.empty();
