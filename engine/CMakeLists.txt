@@ -7,6 +7,9 @@ add_library(cg_engine_core STATIC
   scene/xml_limits.cpp
   scene/load_context.cpp
   scene/attributes.cpp
+  scene/leading_number.cpp
+  scene/colour_range.cpp
+  scene/xml_balance.cpp
   scene/asset_resolver.cpp
   scene/view.cpp
   scene/lights.cpp

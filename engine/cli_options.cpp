@@ -47,6 +47,7 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
     if (a == "--help" || a == "-h") o.help = true;
     else if (a == "--version") o.version = true;
     else if (a == "--headless") o.headless = true;
+    else if (a == "--strict") o.load.strict = true;
     else if (a == "--output" || a == "-o") o.output = value();
     else if (a == "--time") o.time = parse_number(a, value(), -1e9, 1e9);
     else if (a == "--frames") o.frames = parse_count(a, value(), 1, 100000), wants_frames = true;
@@ -126,6 +127,9 @@ std::string engine_usage() {
          "                    needed): nodes, meshes, materials, textures, lights, camera and\n"
          "                    the animation over the scene's common cycle (docs/formats.md)\n"
          "  --export-cycle S  the exported animation's length in seconds (default: the common cycle)\n"
+         "  --strict          refuse what a course engine would have read by assumption (a number\n"
+         "                    read as C's atof reads it, a default for what is missing, a value\n"
+         "                    clamped, a tag mended): each such warning becomes an error\n"
          "  --help, --version\n";
 }
 

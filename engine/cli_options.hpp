@@ -6,16 +6,20 @@
 //     [--no-lighting] [--no-textures] [--no-cull] [--no-frustum-culling] [--mipmaps]
 //   engine SCENE.xml [--no-ui] [--script FILE]        the window without its panel / scripted
 //   engine SCENE.xml --export out.glb [--export-cycle S]   the scene as glTF 2.0
+//   any of these with --strict: the scene file read strictly (no assumptions)
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "render/options.hpp"
+#include "scene/scene.hpp"
 
 namespace cg::engine {
 
 struct EngineOptions {
   std::string scene_file;
+  // --strict: every assumption made to read the file as course engines read it is an error.
+  scene::LoadOptions load;
   bool help = false;
   bool version = false;
 

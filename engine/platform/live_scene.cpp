@@ -38,7 +38,7 @@ LiveScene::Outcome LiveScene::update(double now_seconds, view::Viewer& viewer) {
 
   std::string error;
   try {
-    auto fresh = std::make_unique<scene::Scene>(scene::load_scene(scene_->file));
+    auto fresh = std::make_unique<scene::Scene>(scene::load_scene(scene_->file, scene_->options));
     auto renderer = std::make_unique<render::Renderer>(*fresh);
     auto animator = std::make_unique<anim::Animator>(*fresh);
     const view::SelectionPath selected = view::path_of(*scene_, viewer.selection());

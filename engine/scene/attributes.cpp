@@ -1,8 +1,37 @@
 #include "scene/attributes.hpp"
 
-#include "cg/text.hpp"
+#include <cmath>
+
+#include "scene/leading_number.hpp"
 
 namespace cg::scene {
+
+namespace {
+
+std::optional<double> parse_as(std::string_view v, NumberType type) {
+  switch (type) {
+    case NumberType::kFloat:
+      if (const std::optional<float> f = parse_float(v)) return *f;
+      return std::nullopt;
+    case NumberType::kDouble:
+      return parse_double(v);
+    case NumberType::kInteger:
+      if (const std::optional<long long> n = parse_int(v)) return static_cast<double>(*n);
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+// What the reading of `prefix` (the number at the start of `value`) leaves out, for a warning.
+std::string prefix_reading(std::string_view value, std::string_view prefix, double read) {
+  std::string out = "read as " + number_text(read) + ": the text after the number is ignored, as C's atof does";
+  const std::string_view rest = value.substr(prefix.size());
+  if (rest.size() > 1 && rest[0] == ',' && rest[1] >= '0' && rest[1] <= '9')
+    out += " (a decimal comma is not read as a point)";
+  return out;
+}
+
+}  // namespace
 
 Attributes::Attributes(const tinyxml2::XMLElement& element, const LoadContext& ctx)
     : element_(element), ctx_(ctx) {
@@ -28,10 +57,36 @@ int Attributes::find(Names names) {
   return first;
 }
 
-void Attributes::fail_value(int index, std::string_view why) const {
+std::string Attributes::value_message(int index, std::string_view why) const {
   const tinyxml2::XMLAttribute* a = attrs_[static_cast<std::size_t>(index)];
-  ctx_.fail(a->GetLineNum(), "attribute " + shown_name(a->Name()) + " of " + tag(element_) + " is " +
-                                 cg::quoted(a->Value()) + ", " + std::string(why));
+  return "attribute " + shown_name(a->Name()) + " of " + tag(element_) + " is " + cg::quoted(a->Value()) + ", " +
+         std::string(why);
+}
+
+void Attributes::fail_value(int index, std::string_view why) const {
+  ctx_.fail(attrs_[static_cast<std::size_t>(index)]->GetLineNum(), value_message(index, why));
+}
+
+double Attributes::lenient_number(int index, NumberType type) {
+  const std::string_view v = trim(attrs_[static_cast<std::size_t>(index)]->Value());
+  if (const std::optional<double> d = parse_as(v, type)) return *d;
+  const std::string why = why_not_number(v, type);
+  if (starts_non_finite(v)) fail_value(index, why);
+  const std::string_view prefix = leading_number(v, type == NumberType::kInteger);
+  const int line = attrs_[static_cast<std::size_t>(index)]->GetLineNum();
+  if (prefix.empty()) {
+    if (v.empty()) {
+      ctx_.assume(Assumption::kEmptyValue, line, value_message(index, why), "read as 0, as C's atof does");
+    } else {
+      ctx_.assume(Assumption::kNoNumber, line, value_message(index, why),
+                  "read as 0: it does not start with a number, and C's atof reads such text as 0");
+    }
+    return 0.0;
+  }
+  const std::optional<double> d = parse_as(prefix, type);
+  if (!d) fail_value(index, why);  // the number itself is out of range
+  ctx_.assume(Assumption::kNumberPrefix, line, value_message(index, why), prefix_reading(v, prefix, *d));
+  return *d;
 }
 
 bool Attributes::has(Names names) { return find(names) >= 0; }
@@ -51,21 +106,20 @@ std::string Attributes::required_text(Names names) {
 std::optional<float> Attributes::optional_number(Names names) {
   const int i = find(names);
   if (i < 0) return std::nullopt;
-  const std::string_view v = trim(attrs_[static_cast<std::size_t>(i)]->Value());
-  if (const std::optional<float> f = parse_float(v)) return f;
-  fail_value(i, why_not_number(v, NumberType::kFloat));
+  return static_cast<float>(lenient_number(i, NumberType::kFloat));
 }
 
-float Attributes::number(Names names) {
-  const std::optional<float> v = optional_number(names);
-  if (!v) ctx_.fail(element_, tag(element_) + " needs attribute " + std::string(*names.begin()));
-  return *v;
+float Attributes::number(Names names, float fallback) {
+  if (const std::optional<float> v = optional_number(names)) return *v;
+  ctx_.assume(Assumption::kMissingValue, line(), tag(element_) + " needs attribute " + std::string(*names.begin()),
+              "read as " + number_text(fallback));
+  return fallback;
 }
 
 float Attributes::number_or(Names names, float fallback) { return optional_number(names).value_or(fallback); }
 
 float Attributes::component(Names names, float fallback) {
-  return ctx_.dialect == Dialect::kOldScene ? number_or(names, fallback) : number(names);
+  return ctx_.dialect == Dialect::kOldScene ? number_or(names, fallback) : number(names, fallback);
 }
 
 glm::vec3 Attributes::vector(Names x, Names y, Names z, glm::vec3 fallback) {
@@ -75,27 +129,27 @@ glm::vec3 Attributes::vector(Names x, Names y, Names z, glm::vec3 fallback) {
   return {vx, vy, vz};
 }
 
-std::optional<double> Attributes::optional_seconds(Names names) {
+std::optional<Duration> Attributes::optional_duration(Names names) {
   const int i = find(names);
   if (i < 0) return std::nullopt;
-  const std::string_view v = trim(attrs_[static_cast<std::size_t>(i)]->Value());
-  const std::optional<double> d = parse_double(v);
-  if (!d) fail_value(i, why_not_number(v, NumberType::kDouble));
-  if (*d <= 0.0) fail_value(i, "but a time must be more than zero seconds");
-  return d;
+  const double d = lenient_number(i, NumberType::kDouble);
+  static constexpr std::string_view kPositive = "but a time must be more than zero seconds";
+  if (d == 0.0) fail_value(i, kPositive);
+  if (d > 0.0) return Duration{d, false};
+  ctx_.assume(Assumption::kNegativeTime, attrs_[static_cast<std::size_t>(i)]->GetLineNum(),
+              value_message(i, kPositive), "read as " + number_text(-d) + " s with the motion run the other way");
+  return Duration{-d, true};
 }
 
 int Attributes::positive_int(Names names, int max) {
   const int i = find(names);
   if (i < 0) ctx_.fail(element_, tag(element_) + " needs attribute " + std::string(*names.begin()));
   const std::string_view v = trim(attrs_[static_cast<std::size_t>(i)]->Value());
-  const std::optional<long long> n = parse_int(v);
-  if (!n) {
-    const std::string why = why_not_number(v, NumberType::kInteger);
-    fail_value(i, why.starts_with("out of range") ? "outside 1.." + std::to_string(max) : why);
-  }
-  if (*n <= 0 || *n > max) fail_value(i, "outside 1.." + std::to_string(max));
-  return static_cast<int>(*n);
+  const std::string range = "outside 1.." + std::to_string(max);
+  if (!parse_int(v) && why_not_number(v, NumberType::kInteger).starts_with("out of range")) fail_value(i, range);
+  const double n = lenient_number(i, NumberType::kInteger);
+  if (n <= 0 || n > max) fail_value(i, range);
+  return static_cast<int>(n);
 }
 
 bool Attributes::flag(Names names) {

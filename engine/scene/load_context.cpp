@@ -15,8 +15,22 @@ void LoadContext::warn(int line, const std::string& what) const {
   warnings->push_back(at(line).str() + ": warning: " + what);
 }
 
+void LoadContext::assume(Assumption kind, int line, const std::string& refusal, const std::string& reading) const {
+  if (strict) fail(line, refusal);
+  Tally& tally = tallies[static_cast<std::size_t>(kind)];
+  if (tally.count++ > 0 || !warnings) return;
+  tally.warning = warnings->size();
+  warnings->push_back(at(line).str() + ": warning: " + refusal + "; " + reading);
+}
+
 void LoadContext::finish_warnings() const {
-  if (warnings && warnings_dropped > 0)
+  if (!warnings) return;
+  for (const Tally& tally : tallies)
+    if (tally.count > 1) {
+      const std::size_t more = tally.count - 1;
+      (*warnings)[tally.warning] += " (and " + grouped(more) + " more like it)";
+    }
+  if (warnings_dropped > 0)
     warnings->push_back(at(0).str() + ": warning: \u2026 and " + grouped(warnings_dropped) + " more warning" +
                         (warnings_dropped == 1 ? "" : "s"));
 }

@@ -8,6 +8,7 @@
 #include "scene/elements.hpp"
 #include "scene/load_context.hpp"
 #include "scene/scene.hpp"
+#include "scene/xml_balance.hpp"
 #include "scene/xml_document.hpp"
 #include "scene/xml_limits.hpp"
 #include "scene/xml_repair.hpp"
@@ -119,7 +120,8 @@ void read_root(const XMLElement& root, const LoadContext& ctx, AssetResolver& as
 Scene parse_scene(const std::string& text, const std::string& path, const LoadOptions& options) {
   Scene scene;
   scene.file = path;
-  LoadContext ctx{path, Dialect::kWorld, &scene.warnings};
+  scene.options = options;
+  LoadContext ctx{path, Dialect::kWorld, &scene.warnings, options.strict};
   if (text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF')))
     throw UserError(SourcePos{path, 0}, "the file is UTF-16 text; save it as UTF-8 (or plain ASCII)");
   if (text.find('\0') != std::string::npos)
@@ -127,6 +129,9 @@ Scene parse_scene(const std::string& text, const std::string& path, const LoadOp
 
   RepairedXml repaired = repair_xml(text);
   for (const XmlRepair& r : repaired.repairs) ctx.warn(r.line, r.what);
+  if (!ctx.strict)
+    if (const std::optional<TagMend> mend = balance_closing_tags(repaired.text))
+      ctx.assume(Assumption::kClosingTag, mend->line, "closing tags that do not match", mend->what);
   const std::vector<DroppedAttributes> dropped = drop_excess_attributes(repaired.text);
   for (const DroppedAttributes& d : dropped)
     ctx.warn(d.line, std::string(1, '<').append(shown_name(d.element)).append("> has ") + grouped(d.total) +

@@ -3,41 +3,49 @@
 
 #include "cg/text.hpp"
 #include "scene/attributes.hpp"
+#include "scene/colour_range.hpp"
 #include "scene/elements.hpp"
 
 namespace cg::scene {
 
 namespace {
 
-constexpr float kMaxShininess = 128.0f;  // OpenGL's GL_SHININESS range
+const std::array<std::string_view, 3> kChannels{"R", "G", "B"};
 
-// <diffuse R G B/> and its kin: 0..255 each (leading zeros as in "00" are fine).
-glm::vec3 read_rgb255(const tinyxml2::XMLElement& e, const LoadContext& ctx) {
-  Attributes a(e, ctx);
+// R G B on the 0..255 scale (leading zeros as in "00" are fine), as 0..1.
+glm::vec3 read_rgb255(Attributes& a, const LoadContext& ctx) {
   glm::vec3 c;
-  const std::array<std::string_view, 3> names{"R", "G", "B"};
-  for (int i = 0; i < 3; ++i) {
-    c[i] = a.number({names[static_cast<std::size_t>(i)]});
-    if (c[i] < 0.0f || c[i] > 255.0f)
-      ctx.fail(e, tag(e) + " " + std::string(names[static_cast<std::size_t>(i)]) + " = " + number_text(c[i]) +
-                      " is outside 0..255");
+  for (std::size_t i = 0; i < 3; ++i) {
+    const float v = a.number({kChannels[i]}, 0.0f);
+    c[static_cast<int>(i)] = byte_channel(
+        v, a.line(), ctx, tag(a.element()) + " " + std::string(kChannels[i]) + " = " + number_text(v) + " is outside 0..255");
   }
-  a.warn_unknown();
   return c / 255.0f;
 }
 
+// <diffuse R G B/> and its kin.
+glm::vec3 read_rgb255(const tinyxml2::XMLElement& e, const LoadContext& ctx) {
+  Attributes a(e, ctx);
+  const glm::vec3 c = read_rgb255(a, ctx);
+  a.warn_unknown();
+  return c;
+}
+
 float read_shininess(Attributes& a, const LoadContext& ctx, Names names, float fallback) {
-  const float s = a.number_or(names, fallback);
-  if (s < 0.0f || s > kMaxShininess)
-    ctx.fail(a.line(), "shininess " + number_text(s) + " is outside 0..128");
-  return s;
+  return shininess_in_range(a.number_or(names, fallback), a.line(), ctx);
 }
 
 // <color> with <diffuse> <ambient> <specular> <emissive> <shininess>; absent parts keep the
 // staff's defaults.
 Material read_color(const tinyxml2::XMLElement& e, const LoadContext& ctx) {
-  Attributes(e, ctx).warn_unknown();
+  Attributes a(e, ctx);
   Material m;
+  if (a.has({"R"}) || a.has({"G"}) || a.has({"B"})) {
+    ctx.assume(Assumption::kColourOnColor, e.GetLineNum(), "<color> has attributes R G B of its own",
+               "read as its <diffuse>");
+    m.diffuse = read_rgb255(a, ctx);
+  }
+  a.warn_unknown();
   for (const tinyxml2::XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) {
     if (is(*c, "diffuse")) {
       m.diffuse = read_rgb255(*c, ctx);
@@ -73,13 +81,12 @@ bool read_attr_colour(Attributes& a, const LoadContext& ctx, std::initializer_li
       if (got && !v) v = got;
     }
     if (!v) continue;
-    if (*v < 0.0f || *v > 1.0f)
-      ctx.fail(a.line(), "material " + std::string(*prefixes.begin()) + channels[i] + " = " + number_text(*v) +
-                             " is outside 0..1");
     c[i] = *v;
     any = true;
   }
-  if (any) out = c;
+  if (any) out = unit_colour(c, a.line(), ctx, [&](int channel, float v) {
+    return "material " + std::string(*prefixes.begin()) + channels[channel] + " = " + number_text(v) + " is outside 0..1";
+  });
   return any;
 }
 
@@ -90,6 +97,10 @@ void read_model(const tinyxml2::XMLElement& e, const LoadContext& ctx, AssetReso
   Attributes a(e, ctx);
   Model model;
   model.where = ctx.at(e);
+  if (!a.has({"file"})) {
+    ctx.assume(Assumption::kModelWithoutFile, e.GetLineNum(), "<model> needs attribute file", "skipped");
+    return;
+  }
   model.file = a.required_text({"file"});
   const std::vector<AssetResolver::ModelPart> parts = assets.model_parts(model.file, model.where);
   model.mesh = parts.front().mesh;

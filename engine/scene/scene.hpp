@@ -116,6 +116,16 @@ struct TextureAsset {
 
 enum class Dialect { kWorld, kOldScene };
 
+struct LoadOptions {
+  // false: model and texture files are only resolved (must exist), not read; meshes hold empty
+  // meshes. For tools and tests that look at structure only.
+  bool read_assets = true;
+  // true: every assumption the loader makes to read a file as course engines read it (an atof
+  // reading of a number, a default for what is missing, a value clamped, a tag mended) is an
+  // error instead of a warning (docs/scene-format.md).
+  bool strict = false;
+};
+
 struct Scene {
   std::string file;  // the scene file as given
   Dialect dialect = Dialect::kWorld;
@@ -126,13 +136,9 @@ struct Scene {
   std::vector<MeshAsset> meshes;
   std::vector<TextureAsset> textures;
   std::vector<std::string> warnings;  // each "file:line: warning: ..."
+  LoadOptions options;                // how it was read: a reload reads it the same way
 };
 
-struct LoadOptions {
-  // false: model and texture files are only resolved (must exist), not read; meshes hold empty
-  // meshes. For tools and tests that look at structure only.
-  bool read_assets = true;
-};
 
 // The largest scene file read: far beyond any scene a person or a script writes (the 10 000-group
 // benchmark scene takes 2 MiB), small enough that a wrong file fails at once.

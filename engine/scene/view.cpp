@@ -19,6 +19,18 @@ glm::vec3 read_xyz(const tinyxml2::XMLElement& e, const LoadContext& ctx) {
 
 std::string words(glm::vec3 v) { return number_text(v.x) + " " + number_text(v.y) + " " + number_text(v.z); }
 
+// True when `up` is far enough from the view direction to make a camera frame.
+bool across(const glm::dvec3& view, glm::vec3 up) {
+  const glm::dvec3 up_direction = glm::dvec3(up) / glm::length(glm::dvec3(up));
+  return glm::length(glm::cross(view / glm::length(view), up_direction)) > 1e-6;
+}
+
+// The up used where the file's is zero or along the view: +y, or -z when looking along y.
+glm::vec3 fallback_up(const glm::dvec3& view) {
+  const glm::vec3 y(0.0f, 1.0f, 0.0f);
+  return across(view, y) ? y : glm::vec3(0.0f, 0.0f, -1.0f);
+}
+
 }  // namespace
 
 Window read_window(const tinyxml2::XMLElement& e, const LoadContext& ctx) {
@@ -78,14 +90,17 @@ Camera read_camera(const tinyxml2::XMLElement& e, const LoadContext& ctx) {
     ctx.fail(*look_at, "camera lookAt (" + words(cam.look_at) + ") is too far from its position (" +
                            words(cam.position) + "): the view direction overflows a float");
   const int up_line = up ? up->GetLineNum() : e.GetLineNum();
-  if (cam.up == glm::vec3(0.0f)) ctx.fail(up_line, "camera up is the zero vector");
   if (!std::isfinite(glm::length(cam.up)))
     ctx.fail(up_line, "camera up (" + words(cam.up) + ") is so long that its length overflows a float");
-  const glm::dvec3 up_direction = glm::dvec3(cam.up) / glm::length(glm::dvec3(cam.up));
-  const double sine = glm::length(glm::cross(view / glm::length(view), up_direction));
-  if (!(sine > 1e-6))
-    ctx.fail(up_line, "camera up (" + words(cam.up) + ") is parallel to the view direction (" +
-                          words(glm::vec3(view)) + "); give an <up> across it");
+  if (cam.up == glm::vec3(0.0f)) {
+    cam.up = fallback_up(view);
+    ctx.assume(Assumption::kCameraUp, up_line, "camera up is the zero vector", "read as " + words(cam.up));
+  } else if (!across(view, cam.up)) {
+    const std::string refusal = "camera up (" + words(cam.up) + ") is parallel to the view direction (" +
+                                words(glm::vec3(view)) + "); give an <up> across it";
+    cam.up = fallback_up(view);
+    ctx.assume(Assumption::kCameraUp, up_line, refusal, "read as " + words(cam.up));
+  }
   const int proj_line = projection ? projection->GetLineNum() : e.GetLineNum();
   if (!(cam.fov_degrees > 0.0f && cam.fov_degrees < 180.0f))
     ctx.fail(proj_line, "projection fov " + number_text(cam.fov_degrees) + " is outside (0, 180) degrees");

@@ -102,6 +102,13 @@ struct Readers {
       return std::nullopt;
     }
   }
+  // The scene reader under --strict (by default it reads numbers as C's atof does, with a
+  // warning: scene_lenient_test.cpp).
+  static cg::scene::LoadOptions strict() {
+    cg::scene::LoadOptions o;
+    o.strict = true;
+    return o;
+  }
   static std::optional<float> scene(const std::string& number) {
     const std::string dir = cg::test::scratch_dir("number_grammar_scene");
     cg::write_model_file(dir + "/m.3d", cg::parse_model("0 0 0\n1 0 0\n0 1 0\n", "m"), cg::ModelFormat::kTriangles);
@@ -109,7 +116,7 @@ struct Readers {
       const auto s = cg::scene::parse_scene("<world><group><transform><translate x=\"" + number +
                                                 "\" y=\"0\" z=\"0\"/></transform><models><model file=\"m.3d\"/>"
                                                 "</models></group></world>",
-                                            dir + "/s.xml");
+                                            dir + "/s.xml", strict());
       return std::get<cg::scene::Translate>(s.groups[0].transforms[0].op).offset.x;
     } catch (const cg::UserError&) {
       return std::nullopt;

@@ -1,5 +1,5 @@
 // Every error the loader reports (one line, `file:line: what`) and every warning it gives while
-// loading the rest, with message text and line number.
+// loading the rest, with message text and line number, read with --strict.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -29,7 +29,13 @@ class SceneErrors : public ::testing::Test {
   void write(const std::string& name, const std::string& content) const {
     std::ofstream(dir_ + "/" + name, std::ios::binary) << content;
   }
-  Scene parse(const std::string& text) const { return parse_scene(text, file_); }
+  // Strict: these are the refusals that --strict keeps (scene_lenient_test.cpp reads the same
+  // files by default).
+  Scene parse(const std::string& text) const {
+    LoadOptions strict;
+    strict.strict = true;
+    return parse_scene(text, file_, strict);
+  }
   // The UserError `text` raises; fails the test when it loads.
   cg::UserError error(const std::string& text) const {
     try {

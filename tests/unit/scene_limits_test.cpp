@@ -36,9 +36,12 @@ class SceneLimits : public ::testing::Test {
   static std::string world(const std::string& group_content) {
     return "<world>\n<group>\n" + group_content + "\n<models><model file=\"m.3d\"/></models>\n</group>\n</world>\n";
   }
+  // Read with --strict: the refusals that option keeps.
   std::string error_of(const std::string& text) const {
     try {
-      parse_scene(text, file_);
+      LoadOptions strict;
+      strict.strict = true;
+      parse_scene(text, file_, strict);
     } catch (const cg::UserError& e) {
       return e.what();
     }
