@@ -71,7 +71,7 @@ double Attributes::lenient_number(int index, NumberType type) {
   const std::string_view v = trim(attrs_[static_cast<std::size_t>(index)]->Value());
   if (const std::optional<double> d = parse_as(v, type)) return *d;
   const std::string why = why_not_number(v, type);
-  if (starts_non_finite(v)) fail_value(index, why);
+  if (atof_reads_otherwise(v)) fail_value(index, why);
   const std::string_view prefix = leading_number(v, type == NumberType::kInteger);
   const int line = attrs_[static_cast<std::size_t>(index)]->GetLineNum();
   if (prefix.empty()) {

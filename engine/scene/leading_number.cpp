@@ -35,9 +35,9 @@ std::string_view leading_number(std::string_view s, bool integer) {
   return s.substr(0, end);
 }
 
-bool starts_non_finite(std::string_view s) {
+bool atof_reads_otherwise(std::string_view s) {
   const std::string word = to_lower(s.substr(after_sign(s), 3));
-  return word == "inf" || word == "nan";
+  return word == "inf" || word == "nan" || word.starts_with("0x");
 }
 
 }  // namespace cg::scene

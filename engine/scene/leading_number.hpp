@@ -10,8 +10,8 @@ namespace cg::scene {
 // sign, and for a float a point): atof reads such text as 0.
 std::string_view leading_number(std::string_view s, bool integer);
 
-// True when `s` starts (after a sign) with "inf" or "nan" in any case: atof reads a value that
-// is not finite, which has no reasonable reading here.
-bool starts_non_finite(std::string_view s);
+// True when `s` starts (after a sign) with "inf", "nan" or "0x" in any case: atof reads a value
+// that is not finite, or hexadecimal, which no scene means; such text stays an error.
+bool atof_reads_otherwise(std::string_view s);
 
 }  // namespace cg::scene

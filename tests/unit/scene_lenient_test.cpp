@@ -117,7 +117,7 @@ TEST_F(SceneLenient, placeholder_and_empty_values_read_as_zero) {
 }
 
 TEST_F(SceneLenient, values_with_no_finite_reading_stay_errors) {
-  for (const std::string v : {"nan", "-inf", "1e39", "Infinity"}) {
+  for (const std::string v : {"nan", "-inf", "1e39", "Infinity", "0x10"}) {
     SCOPED_TRACE(v);
     EXPECT_THROW(lenient(transform("<translate x=\"" + v + "\" y=\"0\" z=\"0\"/>")), cg::UserError);
   }
