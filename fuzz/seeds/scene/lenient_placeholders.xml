@@ -1,0 +1,14 @@
+<world>
+    <camera>
+        <position x="10" y="10" z="10" />
+        <lookAt x="0" y="0" z="0" />
+    </camera>
+    <group>
+        <transform>
+            <translate x="#distance" y="" z="0" />
+        </transform>
+        <models>
+            <model file="sphere.3d" />
+        </models>
+    </group>
+</world>

@@ -1,0 +1,18 @@
+<world>
+    <camera>
+        <position x="10" y="10" z="10" />
+        <lookAt x="0" y="0" z="0" />
+    </camera>
+    <group>
+        <models>
+            <model file="sphere.3d" />
+        </models>
+        <group>
+            <transform>
+                <translate x="4" y="0" z="0" />
+            </transform>
+            <models>
+                <model file="box.3d" />
+        </group>
+    </group>
+</world>
