@@ -140,7 +140,7 @@ std::optional<TagMend> balance_closing_tags(std::string& text) {
   std::vector<Mend> working;
   for (Mend m : {Mend::kInsertClose, Mend::kRename, Mend::kDrop})
     if (mend_balances(m, tags, i, stack)) working.push_back(m);
-  if (working.size() != 1) return std::nullopt;
+  if (working.size() != 1) return std::nullopt;  // none (more than one cannot balance: see the header)
 
   const Tag& bad = tags[i];
   const std::string closing = "</" + std::string(bad.name) + ">";

@@ -28,7 +28,7 @@ const T& op(const Group& g, std::size_t i) {
 }
 
 class SceneLenient : public ::testing::Test {
- protected:
+ public:
   void SetUp() override {
     dir_ = cg::test::scratch_dir("scene_lenient");
     cg::write_model_file(dir_ + "/m.3d", cg::primitives::box(1, 1), cg::ModelFormat::kTriangles);
@@ -65,6 +65,8 @@ class SceneLenient : public ::testing::Test {
     EXPECT_THAT(error, ::testing::Not(HasSubstr("read as")));
     return s;
   }
+
+ protected:
   // A <world> with a camera and one group whose body is `body` (the group is on line 3, the body
   // starts on line 4).
   static std::string world(const std::string& body) {
@@ -297,38 +299,38 @@ TEST_F(SceneLenient, light_types_in_other_spellings) {
 
 // --- closing tags ---
 
-TEST_F(SceneLenient, closing_tag_left_out_is_inserted) {
-  const std::string text = "<world>\n<group>\n<models>\n<model file=\"m.3d\"/>\n</group>\n</world>\n";
-  const Scene s = lenient(text);
+// The one mend a file's tags admit: the default reading warns `mend` at `line` and loads the one
+// model; strict reading refuses with tinyxml2's message, as before, at `strict_line`.
+void expect_mended(const SceneLenient& t, const std::string& text, int line, const std::string& mend, int strict_line) {
+  const Scene s = t.lenient(text);
   ASSERT_EQ(s.warnings.size(), 1u);
   EXPECT_THAT(s.warnings.front(),
-              HasSubstr(":5: warning: closing tags that do not match; closing tag </models> missing before </group>: inserted"));
+              HasSubstr(":" + std::to_string(line) + ": warning: closing tags that do not match; " + mend));
   EXPECT_EQ(s.groups.at(0).models.size(), 1u);
-  // Strict: tinyxml2's refusal, as before.
-  EXPECT_THAT(strict_error(text), HasSubstr(":3: element closed by a tag that does not match it: <models>"));
+  EXPECT_THAT(t.strict_error(text),
+              HasSubstr(":" + std::to_string(strict_line) + ": element closed by a tag that does not match it"));
+}
+
+TEST_F(SceneLenient, closing_tag_left_out_is_inserted) {
+  expect_mended(*this, "<world>\n<group>\n<models>\n<model file=\"m.3d\"/>\n</group>\n</world>\n", 5,
+                "closing tag </models> missing before </group>: inserted", 3);
 }
 
 TEST_F(SceneLenient, misspelt_closing_tag_is_read_as_the_open_one) {
-  const std::string text = "<world>\n<group>\n<models><model file=\"m.3d\"/></models>\n</grop>\n</world>\n";
-  const Scene s = lenient(text);
-  ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_THAT(s.warnings.front(), HasSubstr(":4: warning: closing tags that do not match; closing tag </grop> does not match"));
-  EXPECT_EQ(s.groups.at(0).models.size(), 1u);
-  EXPECT_THAT(strict_error(text), HasSubstr("element closed by a tag that does not match it"));
+  expect_mended(*this, "<world>\n<group>\n<models><model file=\"m.3d\"/></models>\n</grop>\n</world>\n", 4,
+                "closing tag </grop> does not match its element; read as </group>", 2);
 }
 
 TEST_F(SceneLenient, closing_tag_that_closes_nothing_is_dropped) {
-  const std::string text = "<world>\n<group>\n<model file=\"m.3d\"/>\n</models>\n</group>\n</world>\n";
-  const Scene s = lenient(text);
-  ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_THAT(s.warnings.front(), HasSubstr(":4: warning: closing tags that do not match; closing tag </models> closes no open element"));
-  EXPECT_EQ(s.groups.at(0).models.size(), 1u);
+  expect_mended(*this, "<world>\n<group>\n<model file=\"m.3d\"/>\n</models>\n</group>\n</world>\n", 4,
+                "closing tag </models> closes no open element; ignored", 2);
 }
 
-TEST_F(SceneLenient, closing_tags_with_two_readings_stay_an_error) {
-  // </b> for <a>'s place: drop it and </a> closes <a>, or read it as </a> and drop the later one?
-  // Neither single mend balances, so the file is refused.
+TEST_F(SceneLenient, closing_tags_no_single_mend_balances_stay_an_error) {
+  // Two mistakes (</x> and </y> for the two </group>s): inserting, renaming or dropping at the
+  // first leaves the second, so the reading is not certain and the file is refused.
   EXPECT_THROW(lenient("<world>\n<group>\n<group>\n</x>\n</y>\n</world>\n"), cg::UserError);
+  // Elements left open at the end: where their closing tags belong is not known.
   EXPECT_THROW(lenient("<world>\n<group>\n<models>\n</world>\n"), cg::UserError);
 }
 
