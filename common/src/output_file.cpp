@@ -334,10 +334,14 @@ void OutputFile::commit() {
   if (fd_ < 0) fail(path_, "write failed: the output was already closed");
   flush();
   int error = write_errno_;
-  // An unnamed file gets its temporary name only now, complete: the moment between this and the
-  // rename is the only one in which a SIGKILL leaves a temporary behind.
-  if (error == 0 && unnamed_) error = create_named_temporary(0);
-  if (::close(fd_) != 0 && error == 0) error = errno;
+  if (unnamed_) {
+    error = close_keeping_open(error);
+    if (error == 0 && name_unnamed_as_final()) return;
+    // The final name is taken: the file gets a temporary name now, complete; the moment between
+    // this and the rename is the only one in which a SIGKILL leaves a temporary behind.
+    if (error == 0) error = create_named_temporary(0);
+  }
+  if (fd_ >= 0 && ::close(fd_) != 0 && error == 0) error = errno;
   fd_ = -1;
   if (error == 0 && !in_place_ && temporary_removed(cleanup_slot_)) error = EINTR;
   if (error != 0) {
@@ -352,6 +356,24 @@ void OutputFile::commit() {
   }
   temp_name_.clear();  // nothing left to remove
   discard();
+}
+
+int OutputFile::close_keeping_open(int error) {
+  // A file's write errors may surface only when it is closed (network file systems): they are
+  // known before it is named, and a duplicate keeps it open for linkat.
+  const int kept = error == 0 ? ::fcntl(fd_, F_DUPFD_CLOEXEC, 0) : -1;
+  if (error == 0 && kept < 0) error = errno;
+  if (::close(fd_) != 0 && error == 0) error = errno;
+  fd_ = kept;
+  return error;
+}
+
+bool OutputFile::name_unnamed_as_final() {
+  if (temporary_removed(cleanup_slot_)) return false;  // a signal arrived: commit() reports it
+  const std::string self = "/proc/self/fd/" + std::to_string(fd_);
+  if (::linkat(AT_FDCWD, self.c_str(), dir_fd_, final_name_.c_str(), AT_SYMLINK_FOLLOW) != 0) return false;
+  discard();
+  return true;
 }
 
 }  // namespace cg

@@ -74,25 +74,27 @@ pid_t start(const std::vector<std::string>& argv, const std::string& dir, const 
 
 // True when `pid` holds open a temporary in `dir`: a named one (".NAME.tmp-XXXXXX"), or an
 // unnamed one (O_TMPFILE), which /proc shows as "DIR/#INODE (deleted)".
-bool writes_temporary(pid_t pid, const std::string& dir) {
+bool writes_temporary(pid_t pid, const std::string& dir, bool unnamed_only) {
   const std::string prefix = fs::canonical(dir).string() + "/";
   std::error_code error;
   for (const auto& e : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", error)) {
     const std::string target = fs::read_symlink(e.path(), error).string();
     if (error || !target.starts_with(prefix)) continue;
     const std::string name = target.substr(prefix.size());
-    if (name.find(".tmp-") != std::string::npos || (name.starts_with("#") && name.ends_with(" (deleted)")))
-      return true;
+    const bool unnamed = name.starts_with("#") && name.ends_with(" (deleted)");
+    if (unnamed || (!unnamed_only && name.find(".tmp-") != std::string::npos)) return true;
   }
   return false;
 }
 
 // Waits (up to 120 s) until `pid` is writing a temporary in `dir` and has written at least
 // `bytes` of output in all; false if the process ended first or that never came.
-bool wait_for_temporary(pid_t pid, const std::string& dir, long long bytes = 0) {
+// With `unnamed_only`, only an unnamed (O_TMPFILE) temporary counts: a SIGKILL then lands outside
+// the one moment a named temporary exists (OutputFile::commit()), which nothing can clean up.
+bool wait_for_temporary(pid_t pid, const std::string& dir, long long bytes = 0, bool unnamed_only = false) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (std::chrono::steady_clock::now() < until) {
-    if (writes_temporary(pid, dir) && written_bytes(pid) >= bytes) return true;
+    if (writes_temporary(pid, dir, unnamed_only) && written_bytes(pid) >= bytes) return true;
     int status = 0;
     if (::waitpid(pid, &status, WNOHANG) == pid) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -131,7 +133,7 @@ TEST_P(Signals, generator_removes_its_temporary_and_keeps_the_old_output) {
   // About 480 MB of text: the temporary is there for seconds.
   const pid_t pid = start({CG_GENERATOR_EXE, "--indexed", "sphere", "1", "2000", "2000", "big.3d"}, dir, log);
   // 8 MiB written: the temporary holds data when the signal comes.
-  ASSERT_TRUE(wait_for_temporary(pid, dir, 8ll << 20)) << "no temporary appeared while the generator ran: " << slurp(log);
+  ASSERT_TRUE(wait_for_temporary(pid, dir, 8ll << 20, sig == SIGKILL)) << "no temporary appeared while the generator ran: " << slurp(log);
   ASSERT_EQ(::kill(pid, sig), 0);
   EXPECT_EQ(wait_for_signal(pid), sig) << slurp(log);
   EXPECT_EQ(listing(dir), std::vector<std::string>{"big.3d.indexed"}) << "a temporary was left";
@@ -153,7 +155,7 @@ TEST_P(Signals, engine_removes_the_frame_it_was_writing_and_keeps_the_finished_o
   const pid_t pid = start({CG_ENGINE_EXE, "scene.xml", "--headless", "--output", "f.png", "--frames", "50", "--size",
                            "4096x4096"},
                           dir, log);
-  ASSERT_TRUE(wait_for_temporary(pid, dir)) << "no temporary appeared while the engine ran: " << slurp(log);
+  ASSERT_TRUE(wait_for_temporary(pid, dir, 0, sig == SIGKILL)) << "no temporary appeared while the engine ran: " << slurp(log);
   ASSERT_EQ(::kill(pid, sig), 0);
   EXPECT_EQ(wait_for_signal(pid), sig) << slurp(log);
   EXPECT_FALSE(has_temporary(dir)) << ::testing::PrintToString(listing(dir));

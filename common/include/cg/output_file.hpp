@@ -68,6 +68,12 @@ class OutputFile {
   // Gives the temporary a fresh name: creates it with `open_flags`, or with 0 links the unnamed
   // open file under it. Returns 0 or the errno of the last attempt.
   int create_named_temporary(int open_flags);
+  // Closes the unnamed file's descriptor, reporting its error (or `error`, when already failed),
+  // and keeps the file open through a duplicate in fd_ (-1 after an error). Returns the errno.
+  int close_keeping_open(int error);
+  // Links the unnamed file under its final name when that name is free: the file appears whole,
+  // with no temporary name ever; true when done (the output is then closed).
+  bool name_unnamed_as_final();
 
   std::string path_;
   int fd_ = -1;
