@@ -41,10 +41,11 @@ int run_export(const scene::Scene& scene, const EngineOptions& options) {
     if (!ec) bytes += size;
     if (i > 0) beside += (i > 1 ? ", " : " with ") + shown_path(s.files[i]);
   }
-  std::printf("wrote %s%s (%s): %s, %s, %s, %s, %s, 1 camera\n", shown_path(s.files[0]).c_str(), beside.c_str(),
+  std::printf("wrote %s%s (%s): %s, %s, %s, %s, %s, %s\n", shown_path(s.files[0]).c_str(), beside.c_str(),
               human_bytes(bytes).c_str(), count(s.nodes, "node", "nodes").c_str(),
               count(s.meshes, "mesh", "meshes").c_str(), count(s.materials, "material", "materials").c_str(),
-              count(s.textures, "texture", "textures").c_str(), count(s.lights, "light", "lights").c_str());
+              count(s.textures, "texture", "textures").c_str(), count(s.lights, "light", "lights").c_str(),
+              count(s.cameras, "camera", "cameras").c_str());
   if (s.channels > 0) {
     char position[128] = "";
     if (s.translation_channels > 0)

@@ -205,6 +205,7 @@ gltf::Document build_document(const scene::Scene& scene, const ExportOptions& op
   summary.materials = assets.materials();
   summary.textures = assets.textures();
   summary.lights = lights.size();
+  summary.cameras = doc.json["cameras"].size();
   summary.warnings = assets.warnings();
   return doc;
 }

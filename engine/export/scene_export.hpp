@@ -27,7 +27,7 @@ struct ExportOptions {
 };
 
 struct ExportSummary {
-  std::size_t nodes = 0, meshes = 0, materials = 0, textures = 0, lights = 0;
+  std::size_t nodes = 0, meshes = 0, materials = 0, textures = 0, lights = 0, cameras = 0;
   std::size_t channels = 0, keys = 0;
   double cycle = 0.0;
   bool seamless = true;           // every motion's period divides the cycle
