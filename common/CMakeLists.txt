@@ -40,16 +40,18 @@ set_source_files_properties(src/stb_decoder.cpp PROPERTIES COMPILE_OPTIONS
 # with three edits, none of which changes the decoding of a valid table: a table's unused size
 # entries are zeroed when it is built, the code-length search stops at its last length, and a code
 # whose symbol is not of that code's length is a decode error (the assertion's condition, checked
-# first). A header in which any edited line is missing (another stb version) is used as it is,
-# with a warning.
+# first). A header in which any edited line is missing (another stb version) stops the configure,
+# naming the line: building it unchecked would silently drop the defence.
 find_file(CG_STB_IMAGE_HEADER stb/stb_image.h REQUIRED)
 file(READ "${CG_STB_IMAGE_HEADER}" stb_image_text)
-set(stb_edits_found TRUE)
-# stb_edit(FIND REPLACE): replaces the one line FIND of the header's text with REPLACE.
+set(stb_edits_missing "")
+# stb_edit(FIND REPLACE): replaces the one line FIND of the header's text with REPLACE; a FIND the
+# header lacks is added to stb_edits_missing.
 function(stb_edit find replace)
   string(FIND "${stb_image_text}" "${find}" at)
   if(at EQUAL -1)
-    set(stb_edits_found FALSE PARENT_SCOPE)
+    string(STRIP "${find}" line)
+    set(stb_edits_missing "${stb_edits_missing}\n  ${line}" PARENT_SCOPE)
   else()
     string(REPLACE "${find}" "${replace}" edited "${stb_image_text}")
     set(stb_image_text "${edited}" PARENT_SCOPE)
@@ -63,16 +65,17 @@ set(stb_huffman_assert
   "   STBI_ASSERT((((j->code_buffer) >> (32 - h->size[c])) & stbi__bmask[h->size[c]]) == h->code[c]);\n")
 stb_edit("${stb_huffman_assert}"
   "   if (c < 0 || c >= 256 || h->size[c] != k) return -1; /* no symbol of this length (cg build) */\n${stb_huffman_assert}")
-if(stb_edits_found)
-  file(WRITE "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h.new" "${stb_image_text}")
-  file(COPY_FILE "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h.new" "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h"
-    ONLY_IF_DIFFERENT)
-  set_property(SOURCE src/stb_decoder.cpp APPEND PROPERTY INCLUDE_DIRECTORIES "${CMAKE_BINARY_DIR}/stb-patched")
-  message(STATUS "stb_image: the JPEG Huffman checks added to a copy of ${CG_STB_IMAGE_HEADER}")
-else()
-  message(WARNING "stb_image: ${CG_STB_IMAGE_HEADER} is not the version the JPEG Huffman checks "
-    "were written for; it is used unchanged")
+if(NOT stb_edits_missing STREQUAL "")
+  message(FATAL_ERROR "stb_image: ${CG_STB_IMAGE_HEADER} is not the version (2.27, Debian 12's libstb-dev) "
+    "the JPEG Huffman checks were written for: it lacks the lines they edit:${stb_edits_missing}\n"
+    "Revisit the edits in common/CMakeLists.txt for this version (they guard reads outside the "
+    "decoder's Huffman tables) rather than building the decoder without them.")
 endif()
+file(WRITE "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h.new" "${stb_image_text}")
+file(COPY_FILE "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h.new" "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h"
+  ONLY_IF_DIFFERENT)
+set_property(SOURCE src/stb_decoder.cpp APPEND PROPERTY INCLUDE_DIRECTORIES "${CMAKE_BINARY_DIR}/stb-patched")
+message(STATUS "stb_image: the JPEG Huffman checks added to a copy of ${CG_STB_IMAGE_HEADER}")
 find_package(Threads REQUIRED)
 find_package(fmt REQUIRED)  # Dragonbox: shortest float text (float_text.cpp); header-only: one
                             # shared library fewer to load in every generator run
