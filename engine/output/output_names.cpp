@@ -11,11 +11,11 @@ namespace cg::engine {
 namespace {
 
 constexpr std::array kFormats{
-    OutputFormat{".png", "PNG image"},
+    OutputFormat{".png", "PNG image", std::nullopt},
     // All the frames as one video, encoded by ffmpeg (output/video_sink.hpp).
-    OutputFormat{".mp4", "H.264 video"},
-    OutputFormat{".webm", "VP9 video"},
-    OutputFormat{".gif", "GIF animation"},
+    OutputFormat{".mp4", "H.264 MP4 video", output::VideoKind::kMp4},
+    OutputFormat{".webm", "VP9 WebM video", output::VideoKind::kWebm},
+    OutputFormat{".gif", "animated GIF", output::VideoKind::kGif},
 };
 
 std::string extension_of(std::string_view path) {

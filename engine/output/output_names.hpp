@@ -1,22 +1,26 @@
 #pragma once
 // What the engine may write to: names in a known output format, and never one of the files the
 // run reads (the scene, its models and textures, the input script).
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "output/video_format.hpp"
 #include "scene/scene.hpp"
 
 namespace cg::engine {
 
 struct OutputFormat {
   std::string_view extension;    // with the dot, lower case: ".png"
-  std::string_view description;  // "PNG image"
+  std::string_view description;  // "PNG image", for messages; a literal (NUL-terminated)
+  std::optional<output::VideoKind> video;  // the video it is, if it is one (see video_format.hpp)
 };
 
-// The formats an output file name may end in (matched without case). To add a format (video:
-// .mp4, .webm, .gif), add its row in output_names.cpp and handle it where frames are written.
+// The formats an output file name may end in (matched without case): the one table of output
+// extensions, which output::video_kind_of reads too. To add a format, add its row in
+// output_names.cpp and handle it where frames are written.
 std::span<const OutputFormat> output_formats();
 // The format `path` names by its extension, or nullptr.
 const OutputFormat* output_format_of(std::string_view path);

@@ -2,27 +2,18 @@
 
 #include <cstdio>
 
-#include "cg/text.hpp"
+#include "output/output_names.hpp"
 
 namespace cg::output {
 
 std::optional<VideoKind> video_kind_of(std::string_view path) {
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) return std::nullopt;
-  const std::string ext = to_lower(path.substr(dot));
-  if (ext == ".mp4") return VideoKind::kMp4;
-  if (ext == ".webm") return VideoKind::kWebm;
-  if (ext == ".gif") return VideoKind::kGif;
-  return std::nullopt;
+  const engine::OutputFormat* format = engine::output_format_of(path);
+  return format ? format->video : std::nullopt;
 }
 
 const char* video_description(VideoKind kind) {
-  switch (kind) {
-    case VideoKind::kMp4: return "H.264 MP4 video";
-    case VideoKind::kWebm: return "VP9 WebM video";
-    case VideoKind::kGif: return "animated GIF";
-  }
+  for (const engine::OutputFormat& format : engine::output_formats())
+    if (format.video == kind) return format.description.data();
   return "video";
 }
 

@@ -14,9 +14,10 @@ enum class VideoKind {
   kGif,   // an animated GIF with one palette made for the whole run, looping
 };
 
-// The kind `path` names by its extension (any case), or nothing: not a video.
+// The kind `path` names by its extension (any case), or nothing: not a video. Read from the table
+// of output formats (output_names.hpp).
 std::optional<VideoKind> video_kind_of(std::string_view path);
-// "H.264 MP4 video", for messages.
+// "H.264 MP4 video", for messages (the table's description).
 const char* video_description(VideoKind kind);
 
 struct VideoRequest {
