@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cg/error.hpp"
+#include "cg/fixed_material.hpp"
 #include "cg/input_file.hpp"
 #include "cg/png_write.hpp"
 #include "cg/text.hpp"
@@ -81,13 +82,11 @@ int AssetExporter::material_for(const scene::Model& model) {
   const auto found = std::find(materials_.begin(), materials_.end(), key);
   if (found != materials_.end()) return static_cast<int>(found - materials_.begin());
   const scene::Material& m = model.material;
-  FixedMaterial fixed{m.diffuse, m.ambient, m.specular, m.emissive, m.shininess, model.has_color};
+  const FixedMaterial fixed{m, model.has_color};
   const int texture = texture_for(model.texture);
-  // Unlit, the engine draws white, or the model's colour when it names one and has no texture.
-  const glm::vec3 unlit_colour = model.texture >= 0 || !model.has_color ? glm::vec3(1.0f) : m.diffuse;
   std::string name = model.has_color ? "colour" : "default";
   if (texture >= 0) name += " + " + file_name(scene_.textures[static_cast<std::size_t>(model.texture)].path);
-  doc_.push("materials", gltf::material_json(doc_, fixed, texture, unlit_, unlit_colour, name));
+  doc_.push("materials", gltf::material_json(doc_, fixed, texture, unlit_, unlit_colour(m, model.has_color, model.texture >= 0), name));
   materials_.push_back(key);
   return static_cast<int>(materials_.size() - 1);
 }

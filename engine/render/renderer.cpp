@@ -2,6 +2,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "cg/fixed_material.hpp"
 #include "render/model_pass.hpp"
 
 namespace cg::render {
@@ -165,8 +166,7 @@ FrameStats Renderer::draw_models(const anim::Frame& frame, const ViewSetup& view
         last_material = &m;
       }
     } else {
-      // Unlit (phases 1-3): white, as the staff draws, unless the model names a colour.
-      const glm::vec3 c = textured || !item.model->has_color ? glm::vec3(1.0f) : m.diffuse;
+      const glm::vec3 c = unlit_colour(m, item.model->has_color, textured);
       if (c != last_colour) glColor3f(c.r, c.g, c.b), last_colour = c;
     }
     const int texture = textured ? item.texture : -1;

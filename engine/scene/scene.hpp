@@ -16,6 +16,7 @@
 #include <glm/glm.hpp>
 
 #include "cg/error.hpp"
+#include "cg/fixed_material.hpp"
 #include "cg/image.hpp"
 #include "cg/mesh.hpp"
 
@@ -49,16 +50,8 @@ struct Light {
   SourcePos where;
 };
 
-// Colours in [0, 1] (files give 0..255). Defaults are the staff's.
-struct Material {
-  glm::vec3 diffuse{200.0f / 255.0f};
-  glm::vec3 ambient{50.0f / 255.0f};
-  glm::vec3 specular{0.0f};
-  glm::vec3 emissive{0.0f};
-  float shininess = 0.0f;  // 0..128
-
-  bool operator==(const Material&) const = default;
-};
+// Colours in [0, 1] (files give 0..255). Defaults are the staff's (cg/fixed_material.hpp).
+using Material = cg::SurfaceMaterial;
 
 struct Translate {
   glm::vec3 offset{0.0f};
