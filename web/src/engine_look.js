@@ -14,6 +14,7 @@
 // modulated by the texture (GL_MODULATE, the specular included). Colours are not converted to or
 // from sRGB: GL writes the numbers it computes, and so does this.
 import * as THREE from 'three';
+import { kDefaultAmbient, kDefaultDiffuse } from './fixed_function.js';
 
 export const kMaxLights = 8;  // GL_MAX_LIGHTS on the engine's drivers; the engine warns past it
 
@@ -134,7 +135,7 @@ export class EngineLook {
   #material(m) {
     const ff = m.userData.cg_fixed_function;
     const lit = !m.isMeshBasicMaterial;  // KHR_materials_unlit: the scene has no lights
-    const colour = lit ? vec3(ff.diffuse, new THREE.Vector3(0.8, 0.8, 0.8))
+    const colour = lit ? vec3(ff.diffuse, new THREE.Vector3().setScalar(kDefaultDiffuse))
                        : new THREE.Vector3(m.color.r, m.color.g, m.color.b);
     const map = rawTexture(m.map);
     return new THREE.ShaderMaterial({
@@ -146,7 +147,7 @@ export class EngineLook {
         ...this.shared,
         uLit: { value: lit },
         uColour: { value: colour },
-        uAmbient: { value: vec3(ff.ambient, new THREE.Vector3(0.2, 0.2, 0.2)) },
+        uAmbient: { value: vec3(ff.ambient, new THREE.Vector3().setScalar(kDefaultAmbient)) },
         uSpecular: { value: vec3(ff.specular, new THREE.Vector3()) },
         uEmissive: { value: vec3(ff.emissive, new THREE.Vector3()) },
         uShininess: { value: Number.isFinite(ff.shininess) ? ff.shininess : 0 },
