@@ -99,8 +99,9 @@ target_compile_definitions(browser_tests PRIVATE CG_GENERATOR_EXE="$<TARGET_FILE
 add_dependencies(browser_tests generator engine example_models)
 add_test(NAME browser COMMAND browser_tests)
 set_tests_properties(browser PROPERTIES LABELS browser FIXTURES_REQUIRED browser TIMEOUT 900)
-# The web viewer's own logic in node (URL parameters, the static server); skips without node.
+# The web viewer's own logic in node (URL parameters, the static server); skips without node
+# (fails where CI=true, as CI runs it).
 add_test(NAME web_unit
-  COMMAND sh -c "command -v node >/dev/null || { echo 'node is not installed'; exit 77; }; exec node --test \"$0/params.test.mjs\" \"$0/serve.test.mjs\""
+  COMMAND sh -c "command -v node >/dev/null || { if [ \"$CI\" = true ]; then echo 'node is not installed, and CI=true: failing instead of skipping'; exit 1; fi; echo 'node is not installed'; exit 77; }; exec node --test \"$0/params.test.mjs\" \"$0/serve.test.mjs\""
           ${PROJECT_SOURCE_DIR}/web/test)
 set_tests_properties(web_unit PROPERTIES LABELS web SKIP_RETURN_CODE 77)

@@ -22,6 +22,7 @@
 #include "cg/image.hpp"
 #include "cg/text.hpp"
 #include "support/image_compare.hpp"
+#include "support/missing_tool.hpp"
 #include "support/model_fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
@@ -120,7 +121,7 @@ class Browser : public ::testing::Test {
   }
 
   void SetUp() override {
-    if (!skip_reason_.empty()) GTEST_SKIP() << skip_reason_;
+    if (!skip_reason_.empty()) CG_SKIP_MISSING(skip_reason_);
     ASSERT_FALSE(results_.empty()) << "the suite's set-up failed (see above)";
   }
 
@@ -297,7 +298,7 @@ class Browser : public ::testing::Test {
 
   static void check_case(const std::string& name) {
     const Case& c = find(name);
-    if (c.name.empty()) GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir();
+    if (c.name.empty()) CG_SKIP_MISSING(std::string("the staff's scenes are not at ") + cg::test::official_dir());
     EXPECT_TRUE(matches(name, engine_png(name, c.t), c, c.t, name, true))
         << name << " at t = " << c.t << " does not match the engine's frame (the table below)";
   }
@@ -305,7 +306,7 @@ class Browser : public ::testing::Test {
   // The comparison bites: `variant`'s engine frame must fail against case `name`'s browser frame.
   static void check_fails(const std::string& name, const std::string& variant, double t) {
     const Case& c = find(name);
-    if (c.name.empty()) GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir();
+    if (c.name.empty()) CG_SKIP_MISSING(std::string("the staff's scenes are not at ") + cg::test::official_dir());
     EXPECT_FALSE(matches(name, engine_png(variant, t), c, t, variant, false))
         << variant << " passes against " << name << "'s browser frame: the comparison does not bite";
   }
@@ -354,7 +355,7 @@ TEST_F(Browser, a_colour_10_levels_off_fails_it) {
 TEST_F(Browser, three_js_look_has_the_same_coverage) {
   for (const char* name : {"test_4_3", "test_4_6"}) {
     const Case& c = find(name);
-    if (c.name.empty()) GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir();
+    if (c.name.empty()) CG_SKIP_MISSING(std::string("the staff's scenes are not at ") + cg::test::official_dir());
     const std::string key = std::string(name) + "-three";
     const nlohmann::json& r = result(key);
     ASSERT_EQ(r["title"], "ready") << r["page"] << ":\n" << log_of(r);
@@ -381,7 +382,7 @@ TEST_F(Browser, a_bad_time_parameter_is_an_error_in_the_title) {
 // Dropping a .gltf with its .bin and images on the page (no src=) opens it as a URL would.
 TEST_F(Browser, a_dropped_gltf_with_its_files_opens) {
   const Case& c = find("test_4_6");
-  if (c.name.empty()) GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir();
+  if (c.name.empty()) CG_SKIP_MISSING(std::string("the staff's scenes are not at ") + cg::test::official_dir());
   const nlohmann::json& r = result("dropped");
   ASSERT_EQ(r["title"], "test_4_6.gltf — cg-toolchain viewer") << log_of(r);
   EXPECT_TRUE(matches("dropped", engine_png("test_4_6", 0.0), c, 0.0, "test_4_6 dropped as .gltf", true));

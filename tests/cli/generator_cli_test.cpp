@@ -12,6 +12,7 @@
 
 #include "cg/model_io.hpp"
 #include "cg/version.hpp"
+#include "support/missing_tool.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
 
@@ -88,7 +89,7 @@ TEST(GeneratorCli, staff_patch_command_writes_the_indexed_file) {
 
 TEST(GeneratorCli, staff_teapot_file_tessellates_like_ours) {
   const std::string staff = cg::test::official_dir() + "/phase_3/teapot.patch";
-  if (!fs::exists(staff)) GTEST_SKIP() << "staff files not found at " << staff;
+  if (!fs::exists(staff)) CG_SKIP_MISSING(std::string("staff files not found at ") + staff);
   const std::string dir = cg::test::scratch_dir("cli_staff_teapot");
   expect_success(generator({"patch", staff, "10", "theirs.3d"}, dir), dir, "theirs.3d.indexed");
   expect_success(generator({"patch", teapot(), "10", "ours.3d"}, dir), dir, "ours.3d.indexed");
@@ -300,7 +301,7 @@ TEST(GeneratorCli, successful_run_leaves_only_its_output) {
 // Progress goes to stderr only when it is a terminal: run under script(1), which gives the
 // generator a pseudo-terminal, and without one.
 TEST(GeneratorCli, long_runs_show_progress_on_a_terminal_only) {
-  if (access("/usr/bin/script", X_OK) != 0) GTEST_SKIP() << "script(1) is not installed";
+  if (access("/usr/bin/script", X_OK) != 0) CG_SKIP_MISSING("script(1) is not installed");
   const std::string dir = cg::test::scratch_dir("cli_progress");
   const std::string command = std::string("'") + CG_GENERATOR_EXE + "' --indexed sphere 1 800 800 big.3d";
   const auto tty = cg::test::run_process({"/usr/bin/script", "-qec", command, "/dev/null"}, dir);

@@ -17,6 +17,7 @@
 
 #include "cg/image.hpp"
 #include "cg/text.hpp"
+#include "support/missing_tool.hpp"
 #include "support/model_fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
@@ -57,7 +58,8 @@ bool have(const std::string& program) {
 class Video : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!have("ffmpeg") || !have("ffprobe")) GTEST_SKIP() << "ffmpeg is not installed (scripts/install-deps.sh installs it)";
+    if (!have("ffmpeg") || !have("ffprobe"))
+      CG_SKIP_MISSING("ffmpeg is not installed (scripts/install-deps.sh installs it)");
     dir_ = cg::test::scratch_dir("video_cli");
     cg::test::write_test_models(dir_);
     scene_ = cg::test::copy_golden_scene("animated", dir_);
@@ -316,7 +318,7 @@ TEST_F(Video, a_signal_midway_leaves_no_video_and_no_temporary) {
 // The progress line: on a terminal (script(1) gives the engine one) for a run longer than a
 // second, with frames, frames/s and the time left, wiped before the result; never in a pipe.
 TEST_F(Video, a_progress_line_on_a_terminal_and_none_in_a_pipe) {
-  if (!have("script")) GTEST_SKIP() << "script(1) is not installed";
+  if (!have("script")) CG_SKIP_MISSING("script(1) is not installed");
   const std::string command = std::string(CG_ENGINE_EXE) + " " + scene_ +
                               " --headless --output long.mp4 --frames 1500 --size 320x240";
   const auto tty = run_process({"/usr/bin/env", "script", "-qefc", command, "/dev/null"}, dir_, {"DISPLAY="});

@@ -15,6 +15,7 @@
 #include "platform/headless_renderer.hpp"
 #include "scene/scene.hpp"
 #include "support/image_compare.hpp"
+#include "support/missing_tool.hpp"
 #include "support/model_fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
@@ -111,11 +112,7 @@ class Official : public ::testing::Test {
       EXPECT_LE(detail, kMaxDetailRatioTextured) << name << ": our textures are sharper than the staff's";
     }
   }
-  void SetUp() override {
-    if (!cg::test::official_available())
-      GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir()
-                   << " (they live in ../shared/official beside the project, as in CI)";
-  }
+  void SetUp() override { CG_SKIP_WITHOUT_OFFICIAL(); }
 
   // Loads official/<phase>/<name>.xml through a copy beside the generated models.
   static cg::scene::Scene load(const std::string& phase, const std::string& name) {
@@ -211,7 +208,7 @@ namespace {
 
 // The drawing area is found in every screenshot, however it was cut.
 TEST(StaffScreenshots, drawing_area_is_found_below_the_title_bar_and_inside_the_frame) {
-  if (!cg::test::official_available()) GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const std::pair<const char*, cg::test::DrawingArea> expected[] = {
       {"phase_1/test_1_1.png", {1, 31}}, {"phase_2/test_2_2.png", {1, 31}},
       {"phase_2/test_2_3.png", {1, 30}}, {"phase_2/test_2_4.png", {0, 31}}, {"phase_4/4_6.png", {1, 31}}};

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "cg/text.hpp"
+#include "support/missing_tool.hpp"
 #include "support/model_fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
@@ -50,7 +51,7 @@ void run_ok(const std::vector<std::string>& argv, const std::string& dir) {
 class Validator : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!node_installed()) GTEST_SKIP() << "node is not installed (scripts/install-deps.sh installs it)";
+    if (!node_installed()) CG_SKIP_MISSING("node is not installed (scripts/install-deps.sh installs it)");
   }
 };
 
@@ -104,7 +105,7 @@ TEST_F(Validator, every_golden_scene_exported) {
 }
 
 TEST_F(Validator, every_staff_scene_exported) {
-  if (!cg::test::official_available()) GTEST_SKIP() << "no staff scenes in " << cg::test::official_dir();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const std::string dir = cg::test::scratch_dir("gltf_staff");
   const std::string official = cg::test::official_dir();
   for (const auto& m : cg::test::staff_model_commands(official)) {

@@ -3,13 +3,24 @@
 # the fixture the glTF validation tests need:
 #   cmake -DDEST=<build>/gltf-validator -P tests/gltf_validator/install.cmake
 # Where node or npm is missing it installs nothing and says so; the tests then skip, saying why
-# (scripts/install-deps.sh installs both).
+# (scripts/install-deps.sh installs both). Where CI=true (as CI runs it) it fails instead.
 cmake_minimum_required(VERSION 3.18)
 set(here ${CMAKE_CURRENT_LIST_DIR})
 find_program(NODE node)
 find_program(NPM npm)
 if(NOT NODE OR NOT NPM)
-  message(STATUS "gltf-validator: node or npm is not installed; the glTF validation tests will skip")
+  set(missing)
+  foreach(tool NODE NPM)
+    if(NOT ${tool})
+      string(TOLOWER ${tool} name)
+      list(APPEND missing ${name})
+    endif()
+  endforeach()
+  list(JOIN missing " and " missing)
+  if("$ENV{CI}" STREQUAL "true")
+    message(FATAL_ERROR "gltf-validator: ${missing} not installed, and CI=true: failing instead of skipping")
+  endif()
+  message(STATUS "gltf-validator: ${missing} not installed; the glTF validation tests will skip")
   return()
 endif()
 file(MAKE_DIRECTORY ${DEST})

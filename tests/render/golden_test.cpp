@@ -9,6 +9,7 @@
 #include "platform/headless_renderer.hpp"
 #include "scene/scene.hpp"
 #include "support/image_compare.hpp"
+#include "support/missing_tool.hpp"
 #include "support/model_fixtures.hpp"
 #include "support/paths.hpp"
 
@@ -107,7 +108,7 @@ TEST_F(Golden, lighting_switched_off_draws_flat_colours) {
 // draws it, at the start of the lap (the slides' first step), where the carried frame has rolled
 // furthest from a level one (lap fraction 0.75), and at the moment of the staff's screenshot.
 TEST_F(Golden, staff_test_3_1_aligned_teapot_at_four_times) {
-  if (!cg::test::official_available()) GTEST_SKIP() << "staff scenes not found at " << cg::test::official_dir();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const std::string phase = cg::test::official_dir() + "/phase_3";
   cg::write_model_file(*folder_ + "/bezier_10.3d", cg::tessellate(cg::read_patch_file(phase + "/teapot.patch"), 10),
                        cg::ModelFormat::kIndexed);

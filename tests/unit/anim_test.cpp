@@ -15,6 +15,7 @@
 #include "cg/catmull_rom.hpp"
 #include "cg/text.hpp"
 #include "scene/scene.hpp"
+#include "support/missing_tool.hpp"
 #include "support/paths.hpp"
 #include "support/rotation_checks.hpp"
 
@@ -47,11 +48,8 @@ void expect_near(glm::vec3 a, glm::vec3 b, float tol, const std::string& what = 
   EXPECT_NEAR(a.z, b.z, tol) << what;
 }
 
-#define SKIP_WITHOUT_OFFICIAL()                                                                 \
-  if (!cg::test::official_available()) GTEST_SKIP() << "staff scenes not found at " << cg::test::official_dir()
-
 TEST(Anim, test_2_2_translations_accumulate_through_nested_groups) {
-  SKIP_WITHOUT_OFFICIAL();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const Scene s = staff("phase_2/test_2_2.xml");
   const cg::anim::Frame f = evaluate(s, 0.0);
   ASSERT_EQ(f.items.size(), 3u);
@@ -61,7 +59,7 @@ TEST(Anim, test_2_2_translations_accumulate_through_nested_groups) {
 }
 
 TEST(Anim, test_2_4_rotate_then_translate_puts_seven_boxes_on_a_circle) {
-  SKIP_WITHOUT_OFFICIAL();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const Scene s = staff("phase_2/test_2_4.xml");
   const cg::anim::Frame f = evaluate(s, 0.0);
   ASSERT_EQ(f.items.size(), 7u);
@@ -76,7 +74,7 @@ TEST(Anim, test_2_4_rotate_then_translate_puts_seven_boxes_on_a_circle) {
 }
 
 TEST(Anim, test_2_3_scale_then_rotate_in_document_order) {
-  SKIP_WITHOUT_OFFICIAL();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const Scene s = staff("phase_2/test_2_3.xml");
   const cg::anim::Frame f = evaluate(s, 0.0);
   ASSERT_EQ(f.items.size(), 3u);
@@ -101,7 +99,7 @@ TEST(Anim, timed_rotate_turns_360_degrees_per_period) {
 }
 
 TEST(Anim, timed_translate_passes_through_every_point_at_k_period_over_n) {
-  SKIP_WITHOUT_OFFICIAL();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const Scene s = staff("phase_3/test_3_1.xml");
   const Transform& path = s.groups[1].transforms[0];
   const auto& points = std::get<TimedTranslate>(path.op).points;
@@ -114,7 +112,7 @@ TEST(Anim, timed_translate_passes_through_every_point_at_k_period_over_n) {
 using cg::test::orthonormal;
 
 TEST(Anim, aligned_frame_is_orthonormal_everywhere_along_test_3_1s_path) {
-  SKIP_WITHOUT_OFFICIAL();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const Scene s = staff("phase_3/test_3_1.xml");
   const Transform& path = s.groups[1].transforms[0];
   ASSERT_TRUE(std::get<TimedTranslate>(path.op).align);
@@ -147,7 +145,7 @@ bool same(const cg::anim::Frame& a, const cg::anim::Frame& b) {
 }
 
 TEST(Anim, frame_at_t_is_the_same_whatever_was_evaluated_before) {
-  SKIP_WITHOUT_OFFICIAL();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const Scene s = staff("phase_3/test_3_1.xml");
   std::vector<double> times;
   for (int i = 0; i < 200; ++i) times.push_back(0.0731 * i);
@@ -166,7 +164,7 @@ TEST(Anim, frame_at_t_is_the_same_whatever_was_evaluated_before) {
 }
 
 TEST(Anim, long_runs_stay_exact_rotation_and_path_at_a_million_seconds) {
-  SKIP_WITHOUT_OFFICIAL();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const Scene s = staff("phase_3/test_3_1.xml");
   const Transform& spin = s.groups[0].transforms[0];  // 3 s a turn
   const Transform& path = s.groups[1].transforms[0];  // 10 s a lap, aligned
@@ -184,7 +182,7 @@ TEST(Anim, long_runs_stay_exact_rotation_and_path_at_a_million_seconds) {
 }
 
 TEST(Anim, paths_are_reported_in_their_groups_frame) {
-  SKIP_WITHOUT_OFFICIAL();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const Scene s = staff("phase_3/test_3_1.xml");
   const cg::anim::Frame f = evaluate(s, 0.75);  // the outer group has turned a quarter
   ASSERT_EQ(f.paths.size(), 1u);

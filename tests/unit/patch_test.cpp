@@ -13,6 +13,7 @@
 #include "cg/error.hpp"
 #include "cg/model_io.hpp"
 #include "cg/patch.hpp"
+#include "support/missing_tool.hpp"
 #include "support/paths.hpp"
 
 namespace {
@@ -121,7 +122,7 @@ TEST(PatchParse, missing_file_is_named) {
 
 TEST(PatchParse, example_teapot_equals_the_staff_teapot_point_for_point) {
   const std::string staff = cg::test::official_dir() + "/phase_3/teapot.patch";
-  if (!std::filesystem::exists(staff)) GTEST_SKIP() << "staff files not found at " << staff;
+  if (!std::filesystem::exists(staff)) CG_SKIP_MISSING(std::string("staff files not found at ") + staff);
   const PatchSet theirs = cg::read_patch_file(staff);
   const PatchSet& ours = teapot();
   ASSERT_EQ(ours.patches.size(), 32u);

@@ -12,6 +12,7 @@
 #include "cg/text.hpp"
 #include "primitives/primitives.hpp"
 #include "scene/scene.hpp"
+#include "support/missing_tool.hpp"
 #include "support/paths.hpp"
 
 namespace {
@@ -52,7 +53,7 @@ void PrintTo(const Expected& e, std::ostream* os) { *os << e.scene; }
 class OfficialScene : public ::testing::TestWithParam<Expected> {};
 
 TEST_P(OfficialScene, loads_with_the_counts_its_file_implies) {
-  if (!cg::test::official_available()) GTEST_SKIP() << "staff scenes not found at " << cg::test::official_dir();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const Expected& e = GetParam();
   const std::string text = cg::read_file(cg::test::official_dir() + "/" + e.scene);
   const std::string as = staged_assets() + "/" + fs::path(e.scene).filename().string();
@@ -115,7 +116,7 @@ cg::scene::Scene staff(const char* scene) {
 }
 
 TEST(OfficialSceneContent, test_1_1_camera_and_default_up) {
-  if (!cg::test::official_available()) GTEST_SKIP() << "staff scenes not found at " << cg::test::official_dir();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const auto s = staff("phase_1/test_1_1.xml");
   EXPECT_EQ(s.camera.up, glm::vec3(0, 1, 0));
   EXPECT_FLOAT_EQ(s.camera.fov_degrees, 60.0f);
@@ -125,7 +126,7 @@ TEST(OfficialSceneContent, test_1_1_camera_and_default_up) {
 }
 
 TEST(OfficialSceneContent, test_3_1_timed_transforms_in_document_order) {
-  if (!cg::test::official_available()) GTEST_SKIP() << "staff scenes not found at " << cg::test::official_dir();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const auto s = staff("phase_3/test_3_1.xml");
   ASSERT_EQ(s.groups[0].transforms.size(), 1u);
   const auto* spin = std::get_if<cg::scene::TimedRotate>(&s.groups[0].transforms[0].op);
@@ -145,7 +146,7 @@ TEST(OfficialSceneContent, test_3_1_timed_transforms_in_document_order) {
 }
 
 TEST(OfficialSceneContent, test_4_3_materials_and_point_lights) {
-  if (!cg::test::official_available()) GTEST_SKIP() << "staff scenes not found at " << cg::test::official_dir();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const auto s = staff("phase_4/test_4_3.xml");
   ASSERT_EQ(s.lights.size(), 2u);
   EXPECT_EQ(s.lights[0].type, LightType::kPoint);
@@ -159,7 +160,7 @@ TEST(OfficialSceneContent, test_4_3_materials_and_point_lights) {
 }
 
 TEST(OfficialSceneContent, test_4_1_and_4_5_directional_and_spot_lights) {
-  if (!cg::test::official_available()) GTEST_SKIP() << "staff scenes not found at " << cg::test::official_dir();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const auto d = staff("phase_4/test_4_1.xml");
   ASSERT_EQ(d.lights.size(), 1u);
   EXPECT_EQ(d.lights[0].type, LightType::kDirectional);
@@ -173,7 +174,7 @@ TEST(OfficialSceneContent, test_4_1_and_4_5_directional_and_spot_lights) {
 }
 
 TEST(OfficialSceneContent, test_4_6_textures_with_default_material) {
-  if (!cg::test::official_available()) GTEST_SKIP() << "staff scenes not found at " << cg::test::official_dir();
+  CG_SKIP_WITHOUT_OFFICIAL();
   const auto s = staff("phase_4/test_4_6.xml");
   EXPECT_TRUE(s.groups[1].transforms.empty());  // the empty <transform>
   const auto& plane = s.groups[1].models.at(0);
@@ -183,7 +184,7 @@ TEST(OfficialSceneContent, test_4_6_textures_with_default_material) {
 }
 
 TEST(OfficialSceneContent, every_staff_scene_loads_without_reading_assets) {
-  if (!cg::test::official_available()) GTEST_SKIP() << "staff scenes not found at " << cg::test::official_dir();
+  CG_SKIP_WITHOUT_OFFICIAL();
   for (const char* phase : {"phase_1", "phase_2", "phase_3", "phase_4"}) {
     for (const auto& entry : fs::directory_iterator(cg::test::official_dir() + "/" + phase)) {
       if (entry.path().extension() != ".xml") continue;

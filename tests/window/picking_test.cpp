@@ -8,6 +8,7 @@
 #include "anim/evaluate.hpp"
 #include "render/view_setup.hpp"
 #include "scene/scene.hpp"
+#include "support/missing_tool.hpp"
 #include "view/selection.hpp"
 #include "window/window_session.hpp"
 
@@ -85,7 +86,7 @@ TEST_F(Picking, a_click_on_the_panel_picks_nothing) {
 }
 
 TEST_F(Picking, real_x_clicks_select_through_the_panel_layer) {
-  if (!cg::test::have_tool("/usr/bin/xdotool")) GTEST_SKIP() << "xdotool is not installed (scripts/install-deps.sh)";
+  if (!cg::test::have_tool("/usr/bin/xdotool")) CG_SKIP_MISSING("xdotool is not installed (scripts/install-deps.sh)");
   const std::string scene = copy_window_scene("planets");
   // The clock runs in real time here, so click the sun, which stays at the middle.
   const std::string shell =

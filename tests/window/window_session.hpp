@@ -12,6 +12,7 @@
 
 #include "cg/image.hpp"
 #include "support/image_compare.hpp"
+#include "support/missing_tool.hpp"
 #include "support/model_fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
@@ -74,7 +75,7 @@ inline Centroid highlight_centroid(const Image& image, const Area& area) {
 class WindowSession : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!have_tool("/usr/bin/Xvfb")) GTEST_SKIP() << "Xvfb is not installed (scripts/install-deps.sh)";
+    if (!have_tool("/usr/bin/Xvfb")) CG_SKIP_MISSING("Xvfb is not installed (scripts/install-deps.sh)");
     folder_ = scratch_dir("window-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     write_test_models(folder_);
   }

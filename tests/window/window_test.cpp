@@ -12,6 +12,7 @@
 #include "platform/headless_renderer.hpp"
 #include "scene/scene.hpp"
 #include "support/image_compare.hpp"
+#include "support/missing_tool.hpp"
 #include "support/model_fixtures.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
@@ -37,7 +38,7 @@ bool have(const char* tool) { return access(tool, X_OK) == 0; }
 class Window : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!have("/usr/bin/Xvfb")) GTEST_SKIP() << "Xvfb is not installed (scripts/install-deps.sh)";
+    if (!have("/usr/bin/Xvfb")) CG_SKIP_MISSING("Xvfb is not installed (scripts/install-deps.sh)");
     folder_ = cg::test::scratch_dir("window-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     cg::test::write_test_models(folder_);
     scene_path_ = cg::test::copy_golden_scene("animated", folder_);
@@ -86,7 +87,7 @@ TEST_F(Window, scripted_session_matches_its_golden_and_the_headless_frame) {
 }
 
 TEST_F(Window, real_x_key_events_toggle_and_quit) {
-  if (!have("/usr/bin/xdotool")) GTEST_SKIP() << "xdotool is not installed (scripts/install-deps.sh)";
+  if (!have("/usr/bin/xdotool")) CG_SKIP_MISSING("xdotool is not installed (scripts/install-deps.sh)");
   // Starts the viewer, waits for its window, types "m" (wireframe) then "q" (quit).
   const std::string shell =
       std::string("'") + CG_ENGINE_EXE + "' '" + scene_path_ + "' & pid=$!; " +
