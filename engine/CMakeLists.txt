@@ -18,6 +18,7 @@ add_library(cg_engine_core STATIC
   view/heading.cpp
   view/orbit_camera.cpp
   view/fly_camera.cpp
+  view/commands.cpp
   view/viewer.cpp
   view/input_script.cpp
   view/selection.cpp

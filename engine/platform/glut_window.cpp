@@ -190,7 +190,7 @@ void display() {
     std::snprintf(name, sizeof name, "screenshot-%03d.png", g->screenshot_count++);
     save_screenshot(name, 0);
   }
-  if (v.take_help_request()) std::fputs(view::key_bindings_text().c_str(), stdout);
+  if (v.take_help_request()) std::fputs(view::commands_text().c_str(), stdout);
   const std::string message = v.take_message();
   if (!message.empty()) std::printf("%s\n", message.c_str());
   std::fflush(stdout);
@@ -293,7 +293,7 @@ int run_window(scene::Scene& scene, const EngineOptions& options, int argc, char
   state.cycle = view::scene_cycle(state.live->scene());
   state.imgui = std::make_unique<ui::ImGuiLayer>(width, height);
   for (const std::string& w : state.live->renderer().warnings()) std::fprintf(stderr, "%s\n", message_line(w).c_str());
-  if (!state.scripted) std::fputs(view::key_bindings_text().c_str(), stdout);
+  if (!state.scripted) std::fputs(view::commands_text().c_str(), stdout);
   std::fflush(stdout);
   install_callbacks();
   state.last_ms = glutGet(GLUT_ELAPSED_TIME);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "view/commands.hpp"
 #include "view/scene_outline.hpp"
 
 namespace cg::ui {
@@ -28,6 +29,11 @@ void place_after(const SourcePos& where) {
   ImGui::SameLine();
   ImGui::TextDisabled("%s", place(where).c_str());
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", where.str().c_str());
+}
+
+// The command's help line (view/commands.hpp) as the tooltip of the control just drawn.
+void help_tooltip(const view::Command& command) {
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", view::plain_help(command).c_str());
 }
 
 }  // namespace
@@ -63,7 +69,8 @@ void Panel::draw(PanelInput& in) {
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, std::max(120.0f, io.DisplaySize.y - 16)), ImGuiCond_Once);
   ImGui::SetNextWindowBgAlpha(0.88f);
   bool open = true;
-  if (ImGui::Begin("Viewer (u hides this panel)", &open)) {
+  const std::string title = "Viewer (" + view::key_label(view::Action::kPanel) + " hides this panel)";
+  if (ImGui::Begin(title.c_str(), &open)) {
     ImGui::PushItemWidth(-kLabelWidth);
     if (!in.reload_error.empty()) {
       ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
@@ -92,7 +99,7 @@ void Panel::draw(PanelInput& in) {
   ImGui::End();
   if (!open) {
     in.viewer.set_panel_visible(false);
-    std::puts("panel off (u shows it again)");
+    std::printf("panel off (%s shows it again)\n", view::key_label(view::Action::kPanel).c_str());
   }
   shown_ = controls_;
   reveal_ = false;
@@ -111,10 +118,11 @@ void Panel::scene_section(PanelInput& in) {
     remember("clear");
   }
   bool follow = in.viewer.following();
+  const view::Command& follow_command = view::command_for(view::Action::kFollow);
   ImGui::BeginDisabled(s.empty());
-  if (ImGui::Checkbox("follow selection (o)", &follow)) in.viewer.set_following(follow);
+  if (ImGui::Checkbox(view::panel_label(follow_command).c_str(), &follow)) in.viewer.set_following(follow);
   ImGui::EndDisabled();
-  remember("follow selection", true);
+  remember(follow_command.name, true);
   if (in.scene.groups.empty()) return;
   const std::vector<std::vector<int>> children = view::group_children(in.scene);
   group_node(in, 0, children);
@@ -176,19 +184,28 @@ void Panel::time_section(PanelInput& in) {
   if (!open) return;
   view::SceneClock& clock = in.viewer.clock();
   bool playing = !clock.paused();
-  if (ImGui::Checkbox("play (space)", &playing)) clock.set_paused(!playing);
-  remember("play", true);
+  const view::Command& pause = view::command_for(view::Action::kPause);
+  if (ImGui::Checkbox(view::panel_label(pause).c_str(), &playing)) clock.set_paused(!playing);
+  help_tooltip(pause);
+  remember(pause.name, true);
   ImGui::SameLine(kPanelWidth * 0.35f);
+  const view::Command& reverse = view::command_for(view::Action::kReverse);
   if (ImGui::RadioButton("forwards", !clock.reversed())) clock.set_reversed(false);
+  help_tooltip(reverse);
   remember("forwards", true);
   ImGui::SameLine();
-  if (ImGui::RadioButton("backwards (v)", clock.reversed())) clock.set_reversed(true);
-  remember("backwards", true);
+  if (ImGui::RadioButton(view::panel_label(reverse).c_str(), clock.reversed())) clock.set_reversed(true);
+  help_tooltip(reverse);
+  remember(reverse.name, true);
   int exponent = static_cast<int>(std::lround(std::log2(clock.speed())));
   char speed[32];
   std::snprintf(speed, sizeof speed, "x%g", clock.speed());
-  if (ImGui::SliderInt("speed (. ,)", &exponent, -6, 6, speed)) clock.set_speed(std::ldexp(1.0, exponent));
-  remember("speed");
+  const view::Command& speed_command = view::command_for(view::Action::kFaster);
+  const std::string speed_label = std::string(speed_command.name) + " (" + view::key_label(view::Action::kFaster) +
+                                  " " + view::key_label(view::Action::kSlower) + ")";
+  if (ImGui::SliderInt(speed_label.c_str(), &exponent, -6, 6, speed)) clock.set_speed(std::ldexp(1.0, exponent));
+  help_tooltip(speed_command);
+  remember(speed_command.name);
   if (in.cycle > 0.0) {
     const double t = clock.time();
     const double lap = std::floor(t / in.cycle);
@@ -210,26 +227,17 @@ void Panel::view_section(PanelInput& in) {
   remember("View");
   if (!open) return;
   render::RenderOptions o = in.viewer.options();
-  struct Switch {
-    const char* label;
-    const char* shown;
-    bool* flag;
-  };
-  const Switch switches[] = {
-      {"wireframe", "wireframe (m)", &o.wireframe},         {"axes", "axes (x)", &o.axes},
-      {"paths", "paths (k)", &o.curves},                    {"back-face culling", "cull back faces (b)", &o.cull_back_faces},
-      {"lighting", "lighting (l)", &o.lighting},            {"textures", "textures (t)", &o.textures},
-      {"frustum culling", "frustum culling (g)", &o.frustum_culling},
-  };
   int column = 0;
-  for (const Switch& s : switches) {
+  for (const view::Command* c : view::switch_commands()) {
     if (column++ % 2 == 1) ImGui::SameLine(kPanelWidth * 0.5f);
-    ImGui::Checkbox(s.shown, s.flag);
-    remember(s.label, true);
+    ImGui::Checkbox(view::panel_label(*c).c_str(), &(o.*c->option));
+    help_tooltip(*c);
+    remember(c->name, true);
   }
   if (!(o == in.viewer.options())) in.viewer.set_options(o);
 
-  ImGui::Text("camera (c, 0):");
+  ImGui::Text("camera (%s, %s):", view::key_label(view::Action::kNextCamera).c_str(),
+              view::key_label(view::Action::kSceneCamera).c_str());
   const view::CameraMode modes[] = {view::CameraMode::kScene, view::CameraMode::kOrbit, view::CameraMode::kFly};
   for (view::CameraMode m : modes) {
     ImGui::SameLine();
@@ -251,7 +259,9 @@ void Panel::lights_section(PanelInput& in) {
     ImGui::TextDisabled("none: the scene is drawn unlit");
     return;
   }
-  if (!in.viewer.options().lighting) ImGui::TextDisabled("lighting is off (l)");
+  if (!in.viewer.options().lighting)
+    ImGui::TextDisabled("lighting is off (%s)",
+                        view::key_label(view::switch_for(&render::RenderOptions::lighting)).c_str());
   render::RenderOptions o = in.viewer.options();
   for (std::size_t i = 0; i < in.scene.lights.size(); ++i) {
     scene::Light& light = in.scene.lights[i];

@@ -30,45 +30,6 @@ const char* camera_mode_name(CameraMode mode) {
   return "?";
 }
 
-const std::vector<KeyBinding>& key_bindings() {
-  static const std::vector<KeyBinding> bindings = {
-      {"h", "print these keys"},
-      {"Esc, q", "quit"},
-      {"c", "next camera: scene -> orbit -> fly"},
-      {"0", "back to the scene's camera"},
-      {"left drag", "orbit: turn around the look-at point; fly: look around"},
-      {"wheel, + / -", "orbit: zoom in / out; fly: faster / slower"},
-      {"w a s d", "orbit: zoom and turn; fly: move forward, left, back, right"},
-      {"r / f", "fly: move up / down"},
-      {"arrow keys", "turn (both cameras)"},
-      {"m", "wireframe / filled"},
-      {"x", "axes on / off"},
-      {"k", "Catmull-Rom paths on / off"},
-      {"b", "back-face culling on / off"},
-      {"l", "lighting on / off"},
-      {"t", "textures on / off"},
-      {"g", "view-frustum culling on / off (the picture is the same; the title counts culled models)"},
-      {"space", "pause / resume time"},
-      {". / ,", "time twice as fast / half as fast"},
-      {"v", "time forwards / backwards"},
-      {"p", "save a PNG screenshot (screenshot-NNN.png in the working folder)"},
-      {"u", "panel on / off"},
-      {"left click", "select the model under the cursor (on empty space: clear)"},
-      {"o", "follow the selection with the orbit camera on / off"},
-  };
-  return bindings;
-}
-
-std::string key_bindings_text() {
-  std::string out = "keys:\n";
-  for (const KeyBinding& b : key_bindings()) {
-    std::string keys = b.keys;
-    keys.resize(16, ' ');
-    out += "  " + keys + b.action + "\n";
-  }
-  return out;
-}
-
 render::RenderOptions initial_window_options(const render::RenderOptions& from_command_line) {
   render::RenderOptions o = from_command_line;
   o.axes = true;
@@ -203,74 +164,69 @@ void Viewer::on_left_button(const InputEvent& e) {
 }
 
 void Viewer::on_key(char key, bool down) {
-  switch (key) {  // held keys: movement over time
-    case 'w': forward_ = down; return;
-    case 's': back_ = down; return;
-    case 'a': left_ = down; return;
-    case 'd': right_ = down; return;
-    case 'r': rise_ = down; return;
-    case 'f': sink_ = down; return;
-    default: break;
+  if (const auto bound = bound_to(key)) run(*bound, down);
+}
+
+void Viewer::on_special(SpecialKey key, bool down) {
+  if (const auto bound = bound_to(key)) run(*bound, down);
+}
+
+bool& Viewer::held(Action action) {
+  switch (action) {
+    case Action::kForward: return forward_;
+    case Action::kBack: return back_;
+    case Action::kLeft: return left_;
+    case Action::kRight: return right_;
+    case Action::kRise: return rise_;
+    case Action::kSink: return sink_;
+    case Action::kTurnLeft: return turn_left_;
+    case Action::kTurnRight: return turn_right_;
+    case Action::kTurnUp: return turn_up_;
+    default: return turn_down_;  // kTurnDown: callers pass only held actions (is_held)
+  }
+}
+
+void Viewer::run(const Bound& bound, bool down) {
+  if (is_held(bound.action)) {
+    held(bound.action) = down;  // movement over time (update())
+    return;
   }
   if (!down) return;
-  switch (key) {
-    case 27:
-    case 'q': quit_ = true; break;
-    case 'h': help_ = true; break;
-    case 'c':
+  switch (bound.action) {
+    case Action::kQuit: quit_ = true; break;
+    case Action::kHelp: help_ = true; break;
+    case Action::kNextCamera:
       set_mode(mode_ == CameraMode::kScene ? CameraMode::kOrbit
                : mode_ == CameraMode::kOrbit ? CameraMode::kFly
                                              : CameraMode::kScene);
       break;
-    case '0': set_mode(CameraMode::kScene); break;
-    case '+':
-    case '=': handle(InputEvent::wheel_event(+1)); break;
-    case '-': handle(InputEvent::wheel_event(-1)); break;
-    case 'm': toggle(options_.wireframe, "wireframe"); break;
-    case 'x': toggle(options_.axes, "axes"); break;
-    case 'k': toggle(options_.curves, "paths"); break;
-    case 'b': toggle(options_.cull_back_faces, "back-face culling"); break;
-    case 'l': toggle(options_.lighting, "lighting"); break;
-    case 't': toggle(options_.textures, "textures"); break;
-    case 'g': toggle(options_.frustum_culling, "frustum culling"); break;
-    case ' ':
+    case Action::kSceneCamera: set_mode(CameraMode::kScene); break;
+    case Action::kZoomIn: handle(InputEvent::wheel_event(+1)); break;
+    case Action::kZoomOut: handle(InputEvent::wheel_event(-1)); break;
+    case Action::kToggle: toggle(options_.*bound.command->option, bound.command->name); break;
+    case Action::kPause:
       clock_.toggle_pause();
       message_ = clock_.paused() ? "paused" : "running";
       break;
-    case '.':
-    case '>':
+    case Action::kFaster:
       clock_.faster();
       message_ = "time x" + std::to_string(clock_.speed());
       break;
-    case ',':
-    case '<':
+    case Action::kSlower:
       clock_.slower();
       message_ = "time x" + std::to_string(clock_.speed());
       break;
-    case 'v':
+    case Action::kReverse:
       clock_.toggle_reverse();
       message_ = clock_.reversed() ? "time backwards" : "time forwards";
       break;
-    case 'p': screenshot_ = true; break;
-    case 'u':
+    case Action::kScreenshot: screenshot_ = true; break;
+    case Action::kPanel:
       panel_visible_ = !panel_visible_;
       message_ = panel_visible_ ? "panel on" : "panel off";
       break;
-    case 'o': set_following(!following_); break;
-    default: break;
-  }
-}
-
-void Viewer::on_special(SpecialKey key, bool down) {
-  switch (key) {
-    case SpecialKey::kLeft: turn_left_ = down; break;
-    case SpecialKey::kRight: turn_right_ = down; break;
-    case SpecialKey::kUp: turn_up_ = down; break;
-    case SpecialKey::kDown: turn_down_ = down; break;
-    case SpecialKey::kF1:
-      if (down) help_ = true;
-      break;
-    default: break;
+    case Action::kFollow: set_following(!following_); break;
+    default: break;  // the held actions, above
   }
 }
 

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "render/options.hpp"
+#include "view/commands.hpp"
 #include "scene/scene.hpp"
 #include "view/fly_camera.hpp"
 #include "view/input_event.hpp"
@@ -21,14 +22,6 @@ namespace cg::view {
 
 enum class CameraMode { kScene, kOrbit, kFly };
 const char* camera_mode_name(CameraMode mode);
-
-struct KeyBinding {
-  const char* keys;
-  const char* action;
-};
-const std::vector<KeyBinding>& key_bindings();
-// Every binding, one a line, for the terminal (printed at start and on 'h').
-std::string key_bindings_text();
 
 // The window's drawing switches at start: those asked for on the command line, with the axes and
 // the Catmull-Rom paths on, as the course's engines show them.
@@ -91,8 +84,11 @@ class Viewer {
   std::string take_message() { return std::exchange(message_, std::string()); }
 
  private:
+  // Keys do what view/commands.hpp's table binds them to.
   void on_key(char key, bool down);
   void on_special(SpecialKey key, bool down);
+  void run(const Bound& bound, bool down);
+  bool& held(Action action);  // the flag of a held action
   void on_left_button(const InputEvent& e);
   void toggle(bool& flag, const char* name);
 

@@ -158,11 +158,6 @@ TEST(Viewer, quit_help_and_screenshot_requests) {
   EXPECT_TRUE(v.quit_requested());
 }
 
-TEST(Viewer, binding_text_names_every_binding) {
-  const std::string text = cg::view::key_bindings_text();
-  for (const auto& b : cg::view::key_bindings()) EXPECT_NE(text.find(b.action), std::string::npos) << b.keys;
-}
-
 TEST(InputScript, parses_each_command) {
   const auto steps = cg::view::parse_input_script(
       "# comment\nkey m\npress w\nadvance 0.5\nrelease w\ndrag 1 2 30 40\nwheel -2\n"
