@@ -65,88 +65,89 @@ int count(const std::string& name, const std::string& value, int minimum) {
 }
 
 using U = std::uint64_t;
+using Args = std::vector<std::string>;
+
+// Each primitive's plan: its arguments checked, and its size by formula (see primitives.hpp).
+Plan plan_plane(const Args& a) {
+  const float length = positive_size("length", a[0]);
+  const int d = count("divisions", a[1], 1);
+  const U n = static_cast<U>(d);
+  return Plan{(n + 1) * (n + 1), 2 * n * n, false, [=] { return primitives::plane(length, d); }};
+}
+
+Plan plan_box(const Args& a) {
+  const float length = positive_size("length", a[0]);
+  const int d = count("divisions", a[1], 1);
+  const U n = static_cast<U>(d);
+  return Plan{6 * (n + 1) * (n + 1), 12 * n * n, false, [=] { return primitives::box(length, d); }};
+}
+
+Plan plan_sphere(const Args& a) {
+  const float r = positive_size("radius", a[0]);
+  const int sl = count("slices", a[1], 3), st = count("stacks", a[2], 2);
+  const U s = static_cast<U>(sl), t = static_cast<U>(st);
+  return Plan{(s + 1) * (t + 1), 2 * s * (t - 1), false, [=] { return primitives::sphere(r, sl, st); }};
+}
+
+Plan plan_cone(const Args& a) {
+  const float r = positive_size("radius", a[0]), h = positive_size("height", a[1]);
+  const int sl = count("slices", a[2], 3), st = count("stacks", a[3], 1);
+  const U s = static_cast<U>(sl), t = static_cast<U>(st);
+  return Plan{(s + 2) + (s + 1) * (t + 1), s + 2 * s * t - s, false, [=] { return primitives::cone(r, h, sl, st); }};
+}
+
+Plan plan_cylinder(const Args& a) {
+  const float r = positive_size("radius", a[0]), h = positive_size("height", a[1]);
+  const int sl = count("slices", a[2], 3), st = count("stacks", a[3], 1);
+  const U s = static_cast<U>(sl), t = static_cast<U>(st);
+  return Plan{2 * (s + 2) + (s + 1) * (t + 1), 2 * s + 2 * s * t, false,
+              [=] { return primitives::cylinder(r, h, sl, st); }};
+}
+
+Plan plan_torus(const Args& a) {
+  const float r = positive_size("radius", a[0]);
+  const float tube = positive_size("tube-radius", a[1]);
+  if (!(tube < r))
+    throw ArgumentError("tube-radius must be less than radius, got " + quoted(a[1]) + " and " + quoted(a[0]));
+  const int sl = count("slices", a[2], 3), st = count("stacks", a[3], 3);
+  const U s = static_cast<U>(sl), t = static_cast<U>(st);
+  return Plan{(s + 1) * (t + 1), 2 * s * t, false, [=] { return primitives::torus(r, tube, sl, st); }};
+}
+
+Plan plan_ring(const Args& a) {
+  const float in = size_at_least_zero("inner-radius", a[0]);
+  const float out = positive_size("outer-radius", a[1]);
+  if (!(in < out))
+    throw ArgumentError("inner-radius must be less than outer-radius, got " + quoted(a[0]) + " and " +
+                        quoted(a[1]));
+  const int sl = count("slices", a[2], 3);
+  const U s = static_cast<U>(sl);
+  const U triangles = in == 0.0f ? 2 * s : 4 * s;  // inner 0: a disc, see ring()
+  return Plan{4 * (s + 1), triangles, false, [=] { return primitives::ring(in, out, sl); }};
+}
+
+Plan plan_patch(const Args& a) {
+  const int level = count("tessellation", a[1], 1);
+  // The file is read now, so that its errors come before any output exists.
+  auto set = std::make_shared<PatchSet>(read_patch_file(a[0]));
+  const U n = static_cast<U>(level), p = set->patches.size();
+  return Plan{p * (n + 1) * (n + 1), p * 2 * n * n, true, [=] { return tessellate(*set, level); }};
+}
 
 std::vector<Command> make_commands() {
-  std::vector<Command> c;
-  c.push_back({{"plane"}, {"length", "divisions"}, "square in the XZ plane, centred, facing +Y",
-               [](const auto& a) {
-                 const float length = positive_size("length", a[0]);
-                 const int d = count("divisions", a[1], 1);
-                 const U n = static_cast<U>(d);
-                 return Plan{(n + 1) * (n + 1), 2 * n * n, false,
-                             [=] { return primitives::plane(length, d); }};
-               }});
-  c.push_back({{"box"}, {"length", "divisions"}, "cube centred at the origin, a grid on each face",
-               [](const auto& a) {
-                 const float length = positive_size("length", a[0]);
-                 const int d = count("divisions", a[1], 1);
-                 const U n = static_cast<U>(d);
-                 return Plan{6 * (n + 1) * (n + 1), 12 * n * n, false,
-                             [=] { return primitives::box(length, d); }};
-               }});
-  c.push_back({{"sphere"}, {"radius", "slices", "stacks"}, "sphere centred at the origin",
-               [](const auto& a) {
-                 const float r = positive_size("radius", a[0]);
-                 const int sl = count("slices", a[1], 3), st = count("stacks", a[2], 2);
-                 const U s = static_cast<U>(sl), t = static_cast<U>(st);
-                 return Plan{(s + 1) * (t + 1), 2 * s * (t - 1), false,
-                             [=] { return primitives::sphere(r, sl, st); }};
-               }});
-  c.push_back({{"cone"}, {"radius", "height", "slices", "stacks"},
-               "cone, base on y=0, apex at y=height",
-               [](const auto& a) {
-                 const float r = positive_size("radius", a[0]), h = positive_size("height", a[1]);
-                 const int sl = count("slices", a[2], 3), st = count("stacks", a[3], 1);
-                 const U s = static_cast<U>(sl), t = static_cast<U>(st);
-                 return Plan{(s + 2) + (s + 1) * (t + 1), s + 2 * s * t - s, false,
-                             [=] { return primitives::cone(r, h, sl, st); }};
-               }});
-  c.push_back({{"cylinder"}, {"radius", "height", "slices", "stacks"},
-               "cylinder centred at the origin along Y, with caps",
-               [](const auto& a) {
-                 const float r = positive_size("radius", a[0]), h = positive_size("height", a[1]);
-                 const int sl = count("slices", a[2], 3), st = count("stacks", a[3], 1);
-                 const U s = static_cast<U>(sl), t = static_cast<U>(st);
-                 return Plan{2 * (s + 2) + (s + 1) * (t + 1), 2 * s + 2 * s * t, false,
-                             [=] { return primitives::cylinder(r, h, sl, st); }};
-               }});
-  c.push_back({{"torus"}, {"radius", "tube-radius", "slices", "stacks"},
-               "torus around the Y axis",
-               [](const auto& a) {
-                 const float r = positive_size("radius", a[0]);
-                 const float tube = positive_size("tube-radius", a[1]);
-                 if (!(tube < r))
-                   throw ArgumentError("tube-radius must be less than radius, got " + quoted(a[1]) +
-                                       " and " + quoted(a[0]));
-                 const int sl = count("slices", a[2], 3), st = count("stacks", a[3], 3);
-                 const U s = static_cast<U>(sl), t = static_cast<U>(st);
-                 return Plan{(s + 1) * (t + 1), 2 * s * t, false,
-                             [=] { return primitives::torus(r, tube, sl, st); }};
-               }});
-  c.push_back({{"ring"}, {"inner-radius", "outer-radius", "slices"},
-               "flat annulus in the XZ plane, both faces (planet rings)",
-               [](const auto& a) {
-                 const float in = size_at_least_zero("inner-radius", a[0]);
-                 const float out = positive_size("outer-radius", a[1]);
-                 if (!(in < out))
-                   throw ArgumentError("inner-radius must be less than outer-radius, got " +
-                                       quoted(a[0]) + " and " + quoted(a[1]));
-                 const int sl = count("slices", a[2], 3);
-                 const U s = static_cast<U>(sl);
-                 const U triangles = in == 0.0f ? 2 * s : 4 * s;  // inner 0: a disc, see ring()
-                 return Plan{4 * (s + 1), triangles, false, [=] { return primitives::ring(in, out, sl); }};
-               }});
-  c.push_back({{"patch", "bezier", "bezier-patch"}, {"patch-file", "tessellation"},
-               "Bezier patches of a .patch file (written indexed)",
-               [](const auto& a) {
-                 const int level = count("tessellation", a[1], 1);
-                 // The file is read now, so that its errors come before any output exists.
-                 auto set = std::make_shared<PatchSet>(read_patch_file(a[0]));
-                 const U n = static_cast<U>(level), p = set->patches.size();
-                 return Plan{p * (n + 1) * (n + 1), p * 2 * n * n, true,
-                             [=] { return tessellate(*set, level); }};
-               }});
-  return c;
+  return {
+      {{"plane"}, {"length", "divisions"}, "square in the XZ plane, centred, facing +Y", plan_plane},
+      {{"box"}, {"length", "divisions"}, "cube centred at the origin, a grid on each face", plan_box},
+      {{"sphere"}, {"radius", "slices", "stacks"}, "sphere centred at the origin", plan_sphere},
+      {{"cone"}, {"radius", "height", "slices", "stacks"}, "cone, base on y=0, apex at y=height", plan_cone},
+      {{"cylinder"}, {"radius", "height", "slices", "stacks"}, "cylinder centred at the origin along Y, with caps",
+       plan_cylinder},
+      {{"torus"}, {"radius", "tube-radius", "slices", "stacks"}, "torus around the Y axis", plan_torus},
+      {{"ring"}, {"inner-radius", "outer-radius", "slices"}, "flat annulus in the XZ plane, both faces (planet rings)",
+       plan_ring},
+      {{"patch", "bezier", "bezier-patch"}, {"patch-file", "tessellation"},
+       "Bezier patches of a .patch file (written indexed)", plan_patch},
+  };
 }
 
 }  // namespace
