@@ -4,7 +4,9 @@
 
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cg/error.hpp"
@@ -56,10 +58,17 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// What the command line asks for.
+struct Request {
   bool indexed = false;
+  const Command* command = nullptr;
+  std::vector<std::string> values;  // the command's arguments, without the output file
+  std::string out;
+};
+
+// Reads the command line into `r`; returns the exit status where the run ends here (--help,
+// --version, a usage error).
+std::optional<int> read_command_line(int argc, char** argv, Request& r) {
   std::vector<std::string> words;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -71,37 +80,52 @@ int main(int argc, char** argv) {
       std::printf("generator %s\n", cg::kVersion);
       return 0;
     }
-    if (a == "--indexed") indexed = true;
+    if (a == "--indexed") r.indexed = true;
     else if (a.size() > 1 && a[0] == '-' && a[1] == '-') return usage_error("unknown option " + cg::shown_name(a));
     else words.push_back(a);
   }
   if (words.empty()) return usage_error("missing primitive");
-  const Command* command = cg::generator::find_command(words[0]);
-  if (!command) return usage_error("unknown primitive " + cg::quoted(words[0]));
-  const std::size_t want = command->args.size() + 1;
+  r.command = cg::generator::find_command(words[0]);
+  if (!r.command) return usage_error("unknown primitive " + cg::quoted(words[0]));
+  const std::size_t want = r.command->args.size() + 1;
   if (words.size() - 1 != want) {
-    std::string shape = command->names[0];
-    for (const auto& a : command->args) shape += " <" + a + ">";
+    std::string shape = r.command->names[0];
+    for (const auto& a : r.command->args) shape += " <" + a + ">";
     return usage_error(words[0] + " takes " + std::to_string(want) + " arguments (" + shape +
                        " <file>), got " + std::to_string(words.size() - 1));
   }
-  const std::vector<std::string> values(words.begin() + 1, words.end() - 1);
-  std::string out = words.back();
-  if (out.empty()) return usage_error("the output file name is empty");
+  r.values.assign(words.begin() + 1, words.end() - 1);
+  r.out = words.back();
+  if (r.out.empty()) return usage_error("the output file name is empty");
+  return std::nullopt;
+}
 
+// About how many bytes the model file will take, from the plan's exact counts.
+double estimated_bytes(const cg::generator::Plan& plan, cg::ModelFormat format) {
+  const double vertex_bytes = 80.0, index_bytes = 24.0;
+  return format == cg::ModelFormat::kTriangles
+             ? static_cast<double>(plan.triangles) * 3 * vertex_bytes
+             : static_cast<double>(plan.vertices) * vertex_bytes + static_cast<double>(plan.triangles) * index_bytes;
+}
+
+const char* format_name(cg::ModelFormat format) {
+  return format == cg::ModelFormat::kObj       ? "OBJ"
+         : format == cg::ModelFormat::kGltf    ? "glTF"
+         : format == cg::ModelFormat::kIndexed ? "indexed"
+                                               : "triangle list";
+}
+
+// Plans, builds and writes the model; returns the exit status.
+int generate(Request r) {
   try {
-    const cg::generator::Plan plan = command->plan(values);
+    const cg::generator::Plan plan = r.command->plan(r.values);
     // The name as given must be writable before ".indexed" is added to it ("." is a folder, not
     // a file to be called "..indexed"); checked before the work, not after.
-    cg::check_output_path(out);
-    const cg::ModelFormat format = cg::format_for_path(out, indexed || plan.always_indexed);
-    if (format == cg::ModelFormat::kIndexed && !ends_with(out, ".indexed")) out += ".indexed";
+    cg::check_output_path(r.out);
+    const cg::ModelFormat format = cg::format_for_path(r.out, r.indexed || plan.always_indexed);
+    if (format == cg::ModelFormat::kIndexed && !ends_with(r.out, ".indexed")) r.out += ".indexed";
 
-    const double vertex_bytes = 80.0, index_bytes = 24.0;
-    const double estimate = format == cg::ModelFormat::kTriangles
-                                ? static_cast<double>(plan.triangles) * 3 * vertex_bytes
-                                : static_cast<double>(plan.vertices) * vertex_bytes +
-                                      static_cast<double>(plan.triangles) * index_bytes;
+    const double estimate = estimated_bytes(plan, format);
     if (estimate > kMaxOutputBytes || plan.vertices > 0xffffffffull)
       return usage_error("this would write about " + cg::human_bytes(static_cast<std::uint64_t>(estimate)) + " (" +
                          std::to_string(plan.triangles) + " triangles); the limit is 4 GiB");
@@ -110,19 +134,14 @@ int main(int argc, char** argv) {
     if (show_progress) std::fprintf(stderr, "generator: building %llu triangles...\n",
                                     static_cast<unsigned long long>(plan.triangles));
     const cg::Mesh mesh = plan.build();
-    if (show_progress) std::fprintf(stderr, "generator: writing %s...\n", cg::shown_path(out).c_str());
-    const std::uint64_t bytes = cg::write_model_file(out, mesh, format);
+    if (show_progress) std::fprintf(stderr, "generator: writing %s...\n", cg::shown_path(r.out).c_str());
+    const std::uint64_t bytes = cg::write_model_file(r.out, mesh, format);
     const std::uint64_t vertices = format == cg::ModelFormat::kTriangles && mesh.indexed()
                                        ? mesh.indices.size()
                                        : mesh.vertices.size();
-    std::printf("wrote %s: %llu vertices, %llu triangles (%s, %s)\n", cg::shown_path(out).c_str(),
-                static_cast<unsigned long long>(vertices),
-                static_cast<unsigned long long>(mesh.triangle_count()),
-                format == cg::ModelFormat::kObj       ? "OBJ"
-                : format == cg::ModelFormat::kGltf    ? "glTF"
-                : format == cg::ModelFormat::kIndexed ? "indexed"
-                                                      : "triangle list",
-                cg::human_bytes(bytes).c_str());
+    std::printf("wrote %s: %llu vertices, %llu triangles (%s, %s)\n", cg::shown_path(r.out).c_str(),
+                static_cast<unsigned long long>(vertices), static_cast<unsigned long long>(mesh.triangle_count()),
+                format_name(format), cg::human_bytes(bytes).c_str());
     return 0;
   } catch (const ArgumentError& e) {
     return usage_error(e.what());
@@ -133,4 +152,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "generator: out of memory\n");
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Request request;
+  if (const std::optional<int> status = read_command_line(argc, argv, request)) return *status;
+  return generate(std::move(request));
 }
