@@ -5,6 +5,10 @@
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
+# scripts/build.sh builds only what the demo needs; the benchmarks are built here.
+if [ -f "$build/CMakeCache.txt" ]; then
+  cmake --build "$build" --parallel "$(nproc)" >/dev/null || exit 1
+fi
 status=0
 for script in "$root"/bench/*_bench.sh; do
   [ -e "$script" ] || continue

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The main job: builds everything, generates the models, and shows the solar system demo:
-# in a window where there is a display, otherwise rendered headlessly as out/solar.mp4 (PNG
-# frames in DEMO_OUTPUT=FOLDER, or where ffmpeg is missing); and writes it as out/solar.glb
-# (DEMO_EXPORT=0 skips that).
+# The main job: builds the generator, the engine and the models (scripts/build.sh, which leaves
+# the tests to scripts/test.sh), and shows the solar system demo: in a window where there is a
+# display, otherwise rendered headlessly as out/solar.mp4 (PNG frames in DEMO_OUTPUT=FOLDER, or
+# where ffmpeg is missing); and writes it as out/solar.glb (DEMO_EXPORT=0 skips that).
 # Extra arguments go to the engine (e.g. --size 1280x720).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

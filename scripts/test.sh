@@ -4,7 +4,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build}
-BUILD_DIR=$build "$root/scripts/build.sh"
+BUILD_DIR=$build "$root/scripts/build.sh" --all  # the tests, beyond what the demo needs
 cd "$build"
 rm -rf test-scratch test-output  # left by the previous run
 ctest --output-on-failure --parallel "$(nproc)" "$@"
