@@ -121,6 +121,7 @@ void Panel::scene_section(PanelInput& in) {
   const view::Command& follow_command = view::command_for(view::Action::kFollow);
   ImGui::BeginDisabled(s.empty());
   if (ImGui::Checkbox(view::panel_label(follow_command).c_str(), &follow)) in.viewer.set_following(follow);
+  help_tooltip(follow_command);
   ImGui::EndDisabled();
   remember(follow_command.name, true);
   if (in.scene.groups.empty()) return;

@@ -22,7 +22,7 @@ std::vector<Command> make_table() {
   return {
       {"`h`, F1", "print the keys", {key('h', Action::kHelp), special(SpecialKey::kF1, Action::kHelp)}},
       {"`Esc`, `q`", "quit", {key(27, Action::kQuit), key('q', Action::kQuit)}},
-      {"`c`", "next camera: scene → orbit → fly", {key('c', Action::kNextCamera)}},
+      {"`c`", "next camera: scene -> orbit -> fly", {key('c', Action::kNextCamera)}},
       {"`0`", "back to the scene's camera", {key('0', Action::kSceneCamera)}},
       {"left drag",
        "orbit: turn around the look-at point; fly: look around (a drag in the scene camera switches to orbit)",
@@ -35,7 +35,7 @@ std::vector<Command> make_table() {
        {key('w', Action::kForward), key('a', Action::kLeft), key('s', Action::kBack), key('d', Action::kRight)}},
       {"`r` / `f`", "fly: up / down", {key('r', Action::kRise), key('f', Action::kSink)}},
       {"arrow keys",
-       "turn (both cameras), 90° a second",
+       "turn (both cameras), 90 degrees a second",
        {special(SpecialKey::kLeft, Action::kTurnLeft), special(SpecialKey::kRight, Action::kTurnRight),
         special(SpecialKey::kUp, Action::kTurnUp), special(SpecialKey::kDown, Action::kTurnDown)}},
       toggle("`m`", 'm', "wireframe / filled", "wireframe", &RenderOptions::wireframe),
@@ -75,12 +75,6 @@ std::string without_backticks(const char* text) {
   std::string out(text);
   out.erase(std::remove(out.begin(), out.end(), '`'), out.end());
   return out;
-}
-
-// UTF-8 text's width in characters (its bytes less the continuation bytes).
-std::size_t width(const std::string& text) {
-  return static_cast<std::size_t>(
-      std::count_if(text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
 }
 
 }  // namespace
@@ -150,11 +144,11 @@ const Command& switch_for(bool RenderOptions::*option) {
 
 std::string commands_text() {
   std::size_t column = 0;
-  for (const Command& c : commands()) column = std::max(column, width(without_backticks(c.keys)));
+  for (const Command& c : commands()) column = std::max(column, without_backticks(c.keys).size());
   std::string out = "keys:\n";
   for (const Command& c : commands()) {
     const std::string keys = without_backticks(c.keys);
-    out += "  " + keys + std::string(column + 2 - width(keys), ' ') + without_backticks(c.help) + "\n";
+    out += "  " + keys + std::string(column + 2 - keys.size(), ' ') + without_backticks(c.help) + "\n";
   }
   return out;
 }

@@ -50,8 +50,9 @@ TEST(ViewerCommands, help_text_has_every_row) {
   const std::string text = cg::view::commands_text();
   for (const Command& c : cg::view::commands()) {
     EXPECT_NE(text.find(cg::view::plain_help(c)), std::string::npos) << c.keys;
-    EXPECT_EQ(text.find('`'), std::string::npos) << "the terminal shows no Markdown";
   }
+  EXPECT_EQ(text.find('`'), std::string::npos) << "the terminal shows no Markdown";
+  for (char ch : text) EXPECT_GE(static_cast<signed char>(ch), 0) << "ASCII only, for any terminal's locale";
 }
 
 TEST(ViewerCommands, every_key_is_bound_once) {
@@ -84,7 +85,8 @@ TEST(ViewerCommands, docs_list_every_panel_control_for_click_panel) {
   ASSERT_NE(row, std::string::npos);
   const std::string line = docs.substr(row, docs.find('\n', row) - row);
   for (const Command& c : cg::view::commands()) {
-    if (c.name) EXPECT_NE(line.find(std::string("`") + c.name + "`"), std::string::npos) << c.name;
+    if (!c.name) continue;
+    EXPECT_NE(line.find(std::string("`") + c.name + "`"), std::string::npos) << c.name;
   }
 }
 
