@@ -136,10 +136,9 @@ void pick(const render::ViewSetup& view, int x, int y) {
   g->viewer->select(s, view::describe(scene, s));
 }
 
-void display() {
-  if (g->closing) return;
-  const int now = glutGet(GLUT_ELAPSED_TIME);
-  view::ScriptPlayer::FrameWork work;
+// The frame's input: the script's next steps once the first frame is drawn, or else the time
+// passed. False when the window is closing (the script ended or failed).
+bool take_input(int now, view::ScriptPlayer::FrameWork& work) {
   if (g->scripted && g->drawn_once) {
     ScriptHost host;
     work = g->script->run(host);
@@ -147,25 +146,21 @@ void display() {
       std::fprintf(stderr, "engine: %s\n", message_line(work.error).c_str());
       g->exit_status = 1;
       close_window();
-      return;
+      return false;
     }
     if (work.quit) {
       close_window();
-      return;
+      return false;
     }
   } else if (!g->scripted) {
     g->viewer->update((now - g->last_ms) / 1000.0);
   }
-  g->drawn_once = true;
-  if (now > g->last_ms) g->frame_times.add((now - g->last_ms) / 1000.0);
-  g->last_ms = now;
+  return true;
+}
 
-  view::Viewer& v = *g->viewer;
-  const auto reload = g->live->update(now / 1000.0, v);
-  if (reload == platform::LiveScene::Outcome::kReloaded) g->cycle = view::scene_cycle(g->live->scene());
-  if (reload != platform::LiveScene::Outcome::kNothing) update_title(now, true);
-
-  // The panel is laid out first, so what it changes shows in this very frame.
+// The panel, then the scene at the clock's time, the pick a click asked for and the selection's
+// outline. The panel is laid out first, so what it changes shows in this very frame.
+void draw_frame(view::Viewer& v) {
   const bool panel = g->imgui && v.panel_visible();
   if (panel) {
     g->imgui->begin_frame();
@@ -173,7 +168,6 @@ void display() {
                       g->live->reload().error(), g->cycle};
     g->panel.draw(in);
   }
-
   scene::Scene& scene = g->live->scene();
   g->live->animator().evaluate(v.clock().time(), g->frame);
   v.track(view::selection_centre(scene, g->frame, v.selection()));
@@ -183,7 +177,10 @@ void display() {
   render::draw_highlight(g->live->renderer(), g->frame, view, v.options(),
                          view::selected_items(scene, g->frame, v.selection()));
   if (panel) g->imgui->end_frame();
+}
 
+// What the script and the keys asked of the frame just drawn: screenshots, the help, the message.
+void carry_out_requests(const view::ScriptPlayer::FrameWork& work, view::Viewer& v) {
   if (work.screenshot) save_screenshot(*work.screenshot, work.screenshot_line);
   if (v.take_screenshot_request()) {
     char name[64];
@@ -194,6 +191,24 @@ void display() {
   const std::string message = v.take_message();
   if (!message.empty()) std::printf("%s\n", message.c_str());
   std::fflush(stdout);
+}
+
+void display() {
+  if (g->closing) return;
+  const int now = glutGet(GLUT_ELAPSED_TIME);
+  view::ScriptPlayer::FrameWork work;
+  if (!take_input(now, work)) return;
+  g->drawn_once = true;
+  if (now > g->last_ms) g->frame_times.add((now - g->last_ms) / 1000.0);
+  g->last_ms = now;
+
+  view::Viewer& v = *g->viewer;
+  const auto reload = g->live->update(now / 1000.0, v);
+  if (reload == platform::LiveScene::Outcome::kReloaded) g->cycle = view::scene_cycle(g->live->scene());
+  if (reload != platform::LiveScene::Outcome::kNothing) update_title(now, true);
+
+  draw_frame(v);
+  carry_out_requests(work, v);
   glutSwapBuffers();
   update_title(now, false);
   if (v.quit_requested()) close_window();
