@@ -17,6 +17,26 @@ void set_material(GLenum what, const glm::vec3& colour) {
   glMaterialfv(GL_FRONT_AND_BACK, what, rgba);
 }
 
+void set_lit_material(const scene::Material& m) {
+  set_material(GL_AMBIENT, m.ambient);
+  set_material(GL_DIFFUSE, m.diffuse);
+  set_material(GL_SPECULAR, m.specular);
+  set_material(GL_EMISSION, m.emissive);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+}
+
+// Leaves GL as the other passes expect it after the models: no buffers bound, no arrays, no
+// texture, no lighting.
+void end_model_pass() {
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_LIGHTING);
+}
+
 }  // namespace
 
 Renderer::Renderer(const scene::Scene& scene) : scene_(scene) {
@@ -141,6 +161,14 @@ void Renderer::mark_visible(const anim::Frame& frame, const cull::Frustum& frust
   }
 }
 
+void Renderer::collect_visible(const anim::Frame& frame, const cull::Frustum& frustum) {
+  mark_visible(frame, frustum);
+  drawn_.clear();
+  for (std::size_t word = 0; word < visible_.size(); ++word)
+    for (std::uint64_t bits = visible_[word]; bits != 0; bits &= bits - 1)
+      drawn_.push_back(static_cast<std::uint32_t>(64 * word + static_cast<std::size_t>(__builtin_ctzll(bits))));
+}
+
 FrameStats Renderer::draw_models(const anim::Frame& frame, const ViewSetup& view_setup,
                                  const RenderOptions& options, bool lit) {
   FrameStats stats;
@@ -157,14 +185,7 @@ FrameStats Renderer::draw_models(const anim::Frame& frame, const ViewSetup& view
     const scene::Material& m = *item.material;
     const bool textured = options.textures && item.texture >= 0;
     if (lit) {
-      if (!last_material || !(m == *last_material)) {
-        set_material(GL_AMBIENT, m.ambient);
-        set_material(GL_DIFFUSE, m.diffuse);
-        set_material(GL_SPECULAR, m.specular);
-        set_material(GL_EMISSION, m.emissive);
-        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
-        last_material = &m;
-      }
+      if (!last_material || !(m == *last_material)) set_lit_material(m), last_material = &m;
     } else {
       const glm::vec3 c = unlit_colour(m, item.model->has_color, textured);
       if (c != last_colour) glColor3f(c.r, c.g, c.b), last_colour = c;
@@ -196,25 +217,13 @@ FrameStats Renderer::draw_models(const anim::Frame& frame, const ViewSetup& view
     }
   };
   if (options.frustum_culling) {
-    // The models in view, drawn in the frame's order: the same models, in the same order, as
-    // testing each against the frustum, so culling never changes the picture.
-    mark_visible(frame, cull::Frustum(view_setup.projection * view));
-    drawn_.clear();
-    for (std::size_t word = 0; word < visible_.size(); ++word)
-      for (std::uint64_t bits = visible_[word]; bits != 0; bits &= bits - 1)
-        drawn_.push_back(static_cast<std::uint32_t>(64 * word + static_cast<std::size_t>(__builtin_ctzll(bits))));
+    collect_visible(frame, cull::Frustum(view_setup.projection * view));
     draw_in_turn(drawn_.size(), [&](std::size_t k) { return drawn_[k]; });
     stats.models_culled = frame.items.size() - stats.models_drawn;
   } else {
     draw_in_turn(frame.items.size(), [](std::size_t k) { return k; });
   }
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDisableClientState(GL_NORMAL_ARRAY);
-  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-  glDisable(GL_TEXTURE_2D);
-  glDisable(GL_LIGHTING);
+  end_model_pass();
   return stats;
 }
 

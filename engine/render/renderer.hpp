@@ -49,6 +49,9 @@ class Renderer {
   // Sets bit i of visible_ for every frame.items[i] not outside `frustum`: the models that never
   // move through tree_ (built from the first frame that has them), the others one by one.
   void mark_visible(const anim::Frame& frame, const cull::Frustum& frustum);
+  // drawn_: the models in view, in the frame's order: the same models, in the same order, as
+  // testing each against the frustum, so culling never changes the picture.
+  void collect_visible(const anim::Frame& frame, const cull::Frustum& frustum);
 
   const scene::Scene& scene_;
   std::vector<GpuMesh> meshes_;
