@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # The course staff's scenes and screenshots live outside the project (never copied in); tests
-# that need them skip, saying why, when this folder is absent.
+# that need them skip, saying why, when this folder is absent (and fail where CI=true:
+# support/missing_tool.hpp).
 set(CG_OFFICIAL_DIR "${PROJECT_SOURCE_DIR}/../shared/official" CACHE PATH
     "Folder with the staff's phase_1..phase_4 test scenes")
 
