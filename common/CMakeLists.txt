@@ -4,6 +4,7 @@ add_library(cg_common STATIC
   src/text.cpp
   src/error.cpp
   src/input_file.cpp
+  src/inputs_read.cpp
   src/output_file.cpp
   src/float_text.cpp
   src/model_write.cpp
@@ -89,6 +90,7 @@ add_library(cg_import STATIC
   src/import/import.cpp
   src/import/import_parts.cpp
   src/import/gltf_import.cpp
+  src/import/gltf_json_limits.cpp
   src/import/tinygltf_impl.cpp
   src/import/assimp_import.cpp
   src/import/ply_check.cpp

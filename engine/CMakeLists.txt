@@ -36,6 +36,7 @@ add_library(cg_engine_core STATIC
   output/png_sequence.cpp
   output/background_sink.cpp
   output/output_names.cpp
+  output/inputs_guard.cpp
   # videos (--output NAME.mp4/.webm/.gif) through ffmpeg, and the progress line of long runs
   output/video_format.cpp
   output/video_sink.cpp

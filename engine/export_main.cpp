@@ -8,7 +8,7 @@
 #include "cg/output_file.hpp"
 #include "cg/text.hpp"
 #include "export/scene_export.hpp"
-#include "output/output_names.hpp"
+#include "output/inputs_guard.hpp"
 
 namespace cg::engine {
 
@@ -27,7 +27,7 @@ int run_export(const scene::Scene& scene, const EngineOptions& options) {
   // any is: never one of the run's inputs, always a name that can be written.
   const RunInputs inputs(scene, options.script);
   export_options.vet_output = [&](const std::string& path) {
-    const std::string refusal = inputs.overwrite_refusal(path);
+    const std::string refusal = overwrite_refusal(inputs, path);
     if (!refusal.empty()) throw ArgumentError("--export would write " + shown_path(path) + ", which is " + refusal);
     check_output_path(path);
   };

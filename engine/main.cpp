@@ -7,13 +7,14 @@
 #include <vector>
 
 #include "cg/error.hpp"
+#include "cg/input_file.hpp"
 #include "cg/output_file.hpp"
 #include "cg/text.hpp"
 #include "cg/version.hpp"
 #include "cli_options.hpp"
 #include "export_main.hpp"
 #include "headless_main.hpp"
-#include "output/output_names.hpp"
+#include "output/inputs_guard.hpp"
 #include "output/video_format.hpp"
 #include "platform/display_check.hpp"
 #include "scene/scene.hpp"
@@ -34,7 +35,7 @@ void check_frame_outputs(const cg::scene::Scene& scene, const EngineOptions& opt
   const int files = cg::output::video_kind_of(options.output) ? 1 : options.frames;
   for (int k = 0; k < files; ++k) {
     const std::string path = cg::engine::frame_path(options.output, k, files);
-    const std::string refusal = inputs.overwrite_refusal(path);
+    const std::string refusal = cg::engine::overwrite_refusal(inputs, path);
     if (!refusal.empty()) throw ArgumentError("--output " + cg::shown_path(path) + " is " + refusal);
     cg::check_output_path(path);
   }
@@ -64,6 +65,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
+    // Every file read from here on is an input no output may overwrite (output/inputs_guard.hpp).
+    cg::record_inputs_read();
     cg::scene::Scene scene = cg::scene::load_scene(options.scene_file);
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", cg::message_line(w).c_str());
     check_frame_outputs(scene, options);

@@ -58,7 +58,8 @@ file(GLOB_RECURSE model_seeds CONFIGURE_DEPENDS
   ${src}/tests/bad_inputs/*.3d ${src}/tests/bad_inputs/*.indexed ${src}/fuzz/seeds/model/*)
 file(GLOB_RECURSE import_seeds CONFIGURE_DEPENDS
   ${src}/tests/data/import/*.glb ${src}/tests/data/import/*.gltf ${src}/tests/data/import/*.ply
-  ${src}/tests/data/import/*.stl ${src}/tests/data/import/*.obj ${src}/fuzz/seeds/import/*)
+  ${src}/tests/data/import/*.stl ${src}/tests/data/import/*.obj ${src}/fuzz/seeds/import/*
+  ${src}/tests/bad_inputs/*.glb ${src}/tests/bad_inputs/*.gltf)
 file(GLOB_RECURSE scene_seeds CONFIGURE_DEPENDS
   ${src}/examples/*.xml ${src}/tests/data/*.xml ${src}/tests/bad_inputs/*.xml ${src}/fuzz/seeds/scene/*)
 

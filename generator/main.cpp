@@ -9,6 +9,7 @@
 
 #include "cg/error.hpp"
 #include "cg/model_io.hpp"
+#include "cg/input_file.hpp"
 #include "cg/output_file.hpp"
 #include "cg/text.hpp"
 #include "cg/version.hpp"
@@ -90,12 +91,16 @@ int main(int argc, char** argv) {
   if (out.empty()) return usage_error("the output file name is empty");
 
   try {
+    cg::record_inputs_read();  // the patch file: never written over (cg/input_file.hpp)
     const cg::generator::Plan plan = command->plan(values);
     // The name as given must be writable before ".indexed" is added to it ("." is a folder, not
     // a file to be called "..indexed"); checked before the work, not after.
     cg::check_output_path(out);
     const cg::ModelFormat format = cg::format_for_path(out, indexed || plan.always_indexed);
     if (format == cg::ModelFormat::kIndexed && !ends_with(out, ".indexed")) out += ".indexed";
+    if (const std::string read = cg::input_read_as(out); !read.empty())
+      return usage_error("the output " + cg::shown_path(out) + " is " + read +
+                         " of this run; an output never overwrites an input");
 
     const double vertex_bytes = 80.0, index_bytes = 24.0;
     const double estimate = format == cg::ModelFormat::kTriangles

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "cg/error.hpp"
+#include "inputs_read.hpp"
 
 namespace cg {
 
@@ -65,6 +66,8 @@ InputFile::InputFile(const std::string& path, std::string_view what, std::uint64
     fd_ = -1;
     fail(path, "the " + std::string(what) + " is " + human_bytes(size_) + "; the limit is " + human_bytes(max_bytes));
   }
+  detail::note_input_read(static_cast<unsigned long long>(info.st_dev), static_cast<unsigned long long>(info.st_ino),
+                          path, what);
 }
 
 InputFile::~InputFile() {
@@ -99,13 +102,17 @@ std::size_t InputFile::read_at(std::uint64_t offset, void* out, std::size_t n) c
   return done;
 }
 
+std::string InputFile::read_all() {
+  std::string data;
+  data.reserve(static_cast<std::size_t>(size_ > position_ ? size_ - position_ : 0));
+  char buf[1 << 16];
+  while (const std::size_t n = read(buf, sizeof buf)) data.append(buf, n);
+  return data;
+}
+
 std::string read_file(const std::string& path, std::uint64_t max_bytes, std::string_view what) {
   InputFile in(path, what, max_bytes);
-  std::string data;
-  data.reserve(static_cast<std::size_t>(in.size()));
-  char buf[1 << 16];
-  while (const std::size_t n = in.read(buf, sizeof buf)) data.append(buf, n);
-  return data;
+  return in.read_all();
 }
 
 }  // namespace cg

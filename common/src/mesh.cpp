@@ -1,5 +1,6 @@
 #include "cg/mesh.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <string_view>
 #include <unordered_map>
@@ -37,10 +38,22 @@ Mesh weld_identical(const Mesh& mesh) {
   return out;
 }
 
+namespace {
+
+// Room for `more` elements, growing geometrically: many appends copy each element O(1) times
+// (reserving exactly the new size each time copied every earlier part again: quadratic).
+template <typename Vector>
+void make_room(Vector& v, std::size_t more) {
+  if (v.capacity() - v.size() < more) v.reserve(std::max(v.size() + more, 2 * v.capacity()));
+}
+
+}  // namespace
+
 void append(Mesh& into, const Mesh& part) {
   const auto offset = static_cast<std::uint32_t>(into.vertices.size());
+  make_room(into.vertices, part.vertices.size());
+  make_room(into.indices, part.indices.size());
   into.vertices.insert(into.vertices.end(), part.vertices.begin(), part.vertices.end());
-  into.indices.reserve(into.indices.size() + part.indices.size());
   for (std::uint32_t i : part.indices) into.indices.push_back(i + offset);
 }
 

@@ -16,7 +16,7 @@
 #include "cg/image.hpp"
 #include "cg/text.hpp"
 #include "headless_main.hpp"
-#include "output/output_names.hpp"
+#include "output/inputs_guard.hpp"
 #include "platform/dri_pin.hpp"
 #include "platform/live_scene.hpp"
 #include "render/highlight.hpp"
@@ -67,7 +67,7 @@ double seconds_now() { return glutGet(GLUT_ELAPSED_TIME) / 1000.0; }
 void save_screenshot(const std::string& path, int line) {
   try {
     // The scene now shown (it may have been reloaded) names the inputs.
-    const std::string refusal = RunInputs(g->live->scene(), g->script_file).overwrite_refusal(path);
+    const std::string refusal = overwrite_refusal(RunInputs(g->live->scene(), g->script_file), path);
     if (!refusal.empty()) {
       const std::string what = "screenshot " + shown_path(path) + " is " + refusal;
       if (line > 0) throw UserError(SourcePos{g->script_file, line}, what);

@@ -34,6 +34,8 @@ class InputFile {
   // Reads up to `n` bytes at the current position into `out`; returns how many (0 at the end).
   // Throws UserError on a read error, or when the file has grown past max_bytes.
   std::size_t read(void* out, std::size_t n);
+  // The rest of the file from the current position (the whole file when nothing was read yet).
+  std::string read_all();
   // Reads up to `n` bytes at `offset` without moving the position (for header sniffing).
   std::size_t read_at(std::uint64_t offset, void* out, std::size_t n) const;
 
@@ -49,6 +51,17 @@ class InputFile {
 // 2.0 GiB; the limit is 64 MiB"). `what` as for InputFile.
 std::string read_file(const std::string& path, std::uint64_t max_bytes = kDefaultTextLimit,
                       std::string_view what = "file");
+
+// The files a program read, so that it never writes over one. Once record_inputs_read() has
+// been called, every file an InputFile opens (read_file too: every reader of the toolchain, a
+// glTF's buffers and images, an OBJ's material library) is remembered by identity (device and
+// inode), and input_read_as() recognises it through any name: a link, a hard link, another
+// spelling. Remembered for the life of the process (a reload reads the same files again: each
+// is kept once). Safe from several threads.
+void record_inputs_read();
+// What `path` was read as ("the material library lib.mtl"), when it is a file this process read
+// since record_inputs_read(); empty otherwise (and for a path that does not exist).
+std::string input_read_as(const std::string& path);
 
 // What a file mode (stat's st_mode) is, in words, when it is not a regular file: "a folder",
 // "a named pipe (FIFO)", "a character device", "a block device", "a socket"; empty for a regular

@@ -22,6 +22,7 @@
 #include "cg/gltf.hpp"
 #include "cg/mesh_normals.hpp"
 #include "cg/text.hpp"
+#include "gltf_json_limits.hpp"
 #include "import_parts.hpp"
 
 namespace cg::import::detail {
@@ -38,9 +39,11 @@ const std::set<std::string> kSupportedRequired = {"KHR_materials_unlit", "KHR_me
 
 // ---- file access for tinygltf: bounded reads, nothing written ------------------------------------
 
+// Anything that is there "exists", so that read_whole_file says what it is (a folder, a FIFO,
+// a device) rather than tinygltf reporting "File not found".
 bool file_exists(const std::string& path, void*) {
   std::error_code ec;
-  return fs::is_regular_file(path, ec);
+  return fs::exists(path, ec);
 }
 std::string expand_path(const std::string& path, void*) { return path; }
 bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
@@ -265,6 +268,24 @@ class Importer {
 
   Model run() {
     check_extensions();
+    const std::vector<Instance> instances = node_tree();
+    check_triangle_count(instances);
+    for (const Instance& i : instances) add_mesh(i.mesh, i.world);
+    if (skinned_) out_.warnings.push_back(name_ + ": warning: skins and morph targets are drawn in their rest pose");
+    out_.parts = parts_.finish();
+    return std::move(out_);
+  }
+
+ private:
+  struct Instance {
+    int mesh;
+    glm::dmat4 world;
+  };
+
+  // The meshes the default scene draws, each with its node's world matrix, in the tree's
+  // pre-order. Walked with a stack of its own (no recursion, so any depth is safe); a node
+  // reached twice (a cycle, or a node with two parents) is refused.
+  std::vector<Instance> node_tree() const {
     std::vector<int> roots = scene_roots();
     std::vector<bool> seen(m_.nodes.size(), false);
     struct Visit {
@@ -272,6 +293,7 @@ class Importer {
       glm::dmat4 parent;
     };
     std::vector<Visit> stack;
+    std::vector<Instance> instances;
     for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, glm::dmat4(1.0)});
     while (!stack.empty()) {
       const Visit v = stack.back();
@@ -283,15 +305,44 @@ class Importer {
       seen[static_cast<std::size_t>(v.node)] = true;
       const tinygltf::Node& n = m_.nodes[static_cast<std::size_t>(v.node)];
       const glm::dmat4 world = v.parent * local_matrix(n);
-      if (n.mesh >= 0) add_mesh(n.mesh, world);
+      if (n.mesh >= 0) instances.push_back({n.mesh, world});
       for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) stack.push_back({*c, world});
     }
-    if (skinned_) out_.warnings.push_back(name_ + ": warning: skins and morph targets are drawn in their rest pose");
-    out_.parts = parts_.finish();
-    return std::move(out_);
+    return instances;
   }
 
- private:
+  // kMaxTriangles, checked from the accessors' counts before any vertex is read or copied: a
+  // mesh drawn by many nodes is copied once per node, so the product is what counts.
+  void check_triangle_count(const std::vector<Instance>& instances) const {
+    std::vector<std::uint64_t> per_mesh(m_.meshes.size(), 0);
+    for (std::size_t k = 0; k < m_.meshes.size(); ++k)
+      for (const tinygltf::Primitive& p : m_.meshes[k].primitives) per_mesh[k] += triangles_in(p);
+    std::uint64_t total = 0;
+    for (const Instance& i : instances)
+      if (static_cast<std::size_t>(i.mesh) < per_mesh.size()) {
+        total += per_mesh[static_cast<std::size_t>(i.mesh)];
+        if (total > kMaxTriangles)
+          fail(name_, "the model expands to more than " + std::to_string(kMaxTriangles) +
+                          " triangles (its meshes times the nodes that draw them)");
+      }
+  }
+
+  // The triangles a primitive's counts make (0 for points, lines, and indices that do not exist).
+  std::uint64_t triangles_in(const tinygltf::Primitive& p) const {
+    std::uint64_t corners = 0;
+    const auto position = p.attributes.find("POSITION");
+    const int source = p.indices >= 0 ? p.indices : position != p.attributes.end() ? position->second : -1;
+    if (source >= 0 && static_cast<std::size_t>(source) < m_.accessors.size())
+      corners = m_.accessors[static_cast<std::size_t>(source)].count;
+    switch (p.mode) {
+      case TINYGLTF_MODE_TRIANGLE_STRIP:
+      case TINYGLTF_MODE_TRIANGLE_FAN: return corners > 2 ? corners - 2 : 0;
+      case TINYGLTF_MODE_TRIANGLES:
+      case -1: return corners / 3;
+      default: return 0;
+    }
+  }
+
   void check_extensions() const {
     for (const std::string& e : m_.extensionsRequired)
       if (!kSupportedRequired.count(e)) fail(name_, "needs the glTF extension " + e + ", which this reader does not support");
@@ -449,8 +500,62 @@ class Importer {
 
 }  // namespace
 
+namespace {
+
+std::uint32_t u32_at(std::span<const std::uint8_t> b, std::size_t at) {
+  std::uint32_t v;
+  std::memcpy(&v, b.data() + at, 4);
+  return v;  // little-endian, as glTF's container is (and every machine this builds on)
+}
+void put_u32(std::string& out, std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); }
+
+// A .glb's JSON chunk, after the checks tinygltf makes of the container (which its own messages
+// would report less clearly), so that the pre-pass sees exactly the JSON tinygltf would.
+std::string_view glb_json(std::span<const std::uint8_t> bytes, const std::string& name) {
+  const auto refuse = [&](const std::string& why) { fail(name, "not a valid glTF binary: " + why); };
+  if (bytes.size() < 20) refuse("too short for its header (" + std::to_string(bytes.size()) + " bytes)");
+  const std::uint32_t length = u32_at(bytes, 8), json_length = u32_at(bytes, 12);
+  if (length > bytes.size())
+    refuse("its header gives " + std::to_string(length) + " bytes, the file holds " + std::to_string(bytes.size()) +
+           " (truncated?)");
+  if (u32_at(bytes, 16) != 0x4E4F534Au) refuse("its first chunk is not JSON");
+  if (json_length == 0 || 20ull + json_length > length) refuse("its JSON chunk reaches past the file");
+  return {reinterpret_cast<const char*>(bytes.data()) + 20, json_length};
+}
+
+// The same container with `json` (the pre-pass's output) as its JSON chunk and everything after
+// the old one as it was.
+std::string rebuilt_glb(std::span<const std::uint8_t> bytes, std::string json) {
+  const std::uint32_t old_json = u32_at(bytes, 12), length = u32_at(bytes, 8);
+  json.resize((json.size() + 3) & ~std::size_t{3}, ' ');
+  const std::size_t rest = length - 20 - old_json;
+  std::string out;
+  out.reserve(20 + json.size() + rest);
+  out.append(reinterpret_cast<const char*>(bytes.data()), 8);
+  put_u32(out, static_cast<std::uint32_t>(20 + json.size() + rest));
+  put_u32(out, static_cast<std::uint32_t>(json.size()));
+  put_u32(out, 0x4E4F534Au);
+  out += json;
+  out.append(reinterpret_cast<const char*>(bytes.data()) + 20 + old_json, rest);
+  return out;
+}
+
+}  // namespace
+
 Model read_gltf(std::span<const std::uint8_t> bytes, bool binary, const std::string& name) {
   if (bytes.size() > 0x7fffffffu) fail(name, "larger than 2 GiB, the most this reader takes");
+  // Depth and memory bounded before tinygltf sees the JSON (gltf_json_limits.hpp).
+  const std::string_view json =
+      binary ? glb_json(bytes, name) : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  TrimmedJson trimmed = trim_gltf_json(json, name);
+  std::string rebuilt;
+  if (binary) {
+    if (trimmed.dropped) {
+      rebuilt = rebuilt_glb(bytes, std::move(trimmed.text));
+      bytes = std::span(reinterpret_cast<const std::uint8_t*>(rebuilt.data()), rebuilt.size());
+    }
+    std::string().swap(trimmed.text);
+  }
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keep_image_bytes, nullptr);
   loader.SetFsCallbacks({file_exists, expand_path, read_whole_file, refuse_write, nullptr});
@@ -460,8 +565,8 @@ Model read_gltf(std::span<const std::uint8_t> bytes, bool binary, const std::str
   bool ok = false;
   try {
     ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base)
-                : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                             static_cast<unsigned>(bytes.size()), base);
+                : loader.LoadASCIIFromString(&model, &err, &warn, trimmed.text.data(),
+                                             static_cast<unsigned>(trimmed.text.size()), base);
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
@@ -473,6 +578,8 @@ Model read_gltf(std::span<const std::uint8_t> bytes, bool binary, const std::str
     fail(name, std::string("not a valid glTF ") + (binary ? "binary" : "file") + ": " +
                    (reason.empty() ? "tinygltf gave no reason" : reason));
   }
+  std::string().swap(rebuilt);
+  std::string().swap(trimmed.text);
   return Importer(model, name).run();
 }
 

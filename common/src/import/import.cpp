@@ -51,8 +51,28 @@ Model parse_model(std::span<const std::uint8_t> bytes, Format format, const std:
 
 Model read_model(const std::string& path, Format format) {
   // Regular files only, refused from their size past the limit (cg/input_file.hpp).
-  const std::string text = read_file(path, kMaxFileBytes, "model file");
-  return parse_model(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), format, path);
+  InputFile in(path, "model file", kMaxFileBytes);
+  // A glTF's first bytes are looked at before the rest is read: a 2 GiB file of anything else
+  // (zeros, say) is refused at once instead of after reading it all.
+  std::uint8_t head[12] = {};
+  const std::size_t got = in.read_at(0, head, sizeof head);
+  const std::span<const std::uint8_t> first(head, got);
+  if (got > 0 && (format == Format::kGlb || format == Format::kGltf)) {
+    if (starts_with_glb_magic(first)) {
+      std::uint32_t length = 0;
+      if (got == 12) std::memcpy(&length, head + 8, 4);
+      if (got == 12 && length > in.size())
+        detail::fail(path, "not a valid glTF binary: its header gives " + std::to_string(length) +
+                               " bytes, the file holds " + std::to_string(in.size()) + " (truncated?)");
+    } else if (format == Format::kGlb) {
+      detail::fail(path, "not a glTF binary (a .glb starts with \"glTF\")");
+    } else if (head[0] != '{' && head[0] != ' ' && head[0] != '\t' && head[0] != '\n' && head[0] != '\r' &&
+               head[0] != 0xEF) {  // 0xEF: a UTF-8 byte order mark
+      detail::fail(path, "not a valid glTF file: a .gltf is JSON, which starts with '{'");
+    }
+  }
+  const std::string bytes = in.read_all();
+  return parse_model(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), format, path);
 }
 
 }  // namespace cg::import

@@ -1,0 +1,7 @@
+<world>
+  <group>
+    <models>
+      <model file="m.glb"/>
+    </models>
+  </group>
+</world>

@@ -1,0 +1,7 @@
+<world>
+  <group>
+    <models>
+      <model file="m.gltf"/>
+    </models>
+  </group>
+</world>
