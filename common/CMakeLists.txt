@@ -6,6 +6,7 @@ add_library(cg_common STATIC
   src/input_file.cpp
   src/inputs_read.cpp
   src/output_file.cpp
+  src/pipe_write.cpp
   src/float_text.cpp
   src/model_write.cpp
   src/model_read.cpp

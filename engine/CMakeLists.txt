@@ -40,6 +40,7 @@ add_library(cg_engine_core STATIC
   # videos (--output NAME.mp4/.webm/.gif) through ffmpeg, and the progress line of long runs
   output/video_format.cpp
   output/video_sink.cpp
+  output/video_check.cpp
   output/progress_line.cpp
 )
 target_include_directories(cg_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -63,6 +63,9 @@ int run_headless(const scene::Scene& scene, const EngineOptions& options) {
                 output::video_description(*video_kind), size.c_str(), options.frames, options.frames == 1 ? "" : "s",
                 options.fps, options.time, options.time + (options.frames - 1) / options.fps,
                 video->in_place() ? "written in place" : human_bytes(video->bytes()).c_str());
+    if (!video->warning().empty())
+      std::fprintf(stderr, "engine: %s: warning: ffmpeg said: %s\n", shown_path(options.output).c_str(),
+                   video->warning().c_str());
     return 0;
   }
   for (int k = 0; k < options.frames; ++k)

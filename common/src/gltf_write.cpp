@@ -111,6 +111,12 @@ std::vector<std::string> write_separate(const Document& doc, const std::string& 
   OutputFile main(path);
   main.put(dump(json, 1));
   main.put('\n');
+  // All or nothing: every part is complete (on disk, under its temporary name) before any old
+  // file is replaced, so a full disk or any other failure leaves the old set as it was. Then the
+  // renames, which need no space; the main file last, so a .gltf never names a file that is not
+  // there.
+  for (auto& part : parts) part->complete();
+  main.complete();
   for (auto& part : parts) {
     part->commit();
     written.push_back(part->path());

@@ -15,6 +15,7 @@
 #include "cg/error.hpp"
 #include "cg/float_text.hpp"
 #include "cg/input_file.hpp"
+#include "cg/pipe_write.hpp"
 
 namespace cg {
 
@@ -22,7 +23,11 @@ namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) { throw UserError(SourcePos{path, 0}, what); }
 
-std::string reason(int error) { return std::strerror(error); }
+// A pipe's reader that quit is named as such, the same words for every writer (the video's
+// ffmpeg says "Broken pipe" too).
+std::string reason(int error) {
+  return error == EPIPE ? "Broken pipe (the program reading it quit)" : std::strerror(error);
+}
 
 // ---- Temporaries the signal handlers remove ---------------------------------------------------
 // A fixed table of lock-free slots, so the handler touches no lock and no allocator. An entry
@@ -279,6 +284,7 @@ int OutputFile::create_named_temporary(int open_flags) {
 }
 
 void OutputFile::discard() {
+  complete_ = false;
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
   if (dir_fd_ >= 0) {
@@ -293,7 +299,8 @@ void OutputFile::discard() {
 void OutputFile::write_out(const char* data, std::size_t size) {
   written_ += size;
   while (size > 0 && write_errno_ == 0) {
-    const ssize_t n = ::write(fd_, data, size);
+    // A FIFO's reader may quit: EPIPE, not a silent SIGPIPE (cg/pipe_write.hpp).
+    const ssize_t n = in_place_ ? write_without_sigpipe(fd_, data, size) : ::write(fd_, data, size);
     if (n < 0) {
       if (errno != EINTR) write_errno_ = errno;
       continue;
@@ -330,7 +337,8 @@ void OutputFile::put_uint(std::uint64_t value) {
   used_ = static_cast<std::size_t>(res.ptr - buffer_.data());
 }
 
-void OutputFile::commit() {
+void OutputFile::complete() {
+  if (complete_) return;
   if (fd_ < 0) fail(path_, "write failed: the output was already closed");
   flush();
   int error = write_errno_;
@@ -339,7 +347,17 @@ void OutputFile::commit() {
   if (error == 0 && unnamed_) error = create_named_temporary(0);
   if (::close(fd_) != 0 && error == 0) error = errno;
   fd_ = -1;
-  if (error == 0 && !in_place_ && temporary_removed(cleanup_slot_)) error = EINTR;
+  if (error != 0) {
+    discard();
+    fail(path_, "write failed: " + reason(error));
+  }
+  complete_ = true;
+}
+
+void OutputFile::commit() {
+  complete();
+  int error = 0;
+  if (!in_place_ && temporary_removed(cleanup_slot_)) error = EINTR;
   if (error != 0) {
     discard();
     fail(path_, "write failed: " + reason(error));

@@ -14,6 +14,8 @@
 
 #include "cg/error.hpp"
 #include "cg/output_file.hpp"
+#include "cg/pipe_write.hpp"
+#include "output/video_check.hpp"
 
 extern char** environ;
 
@@ -23,15 +25,6 @@ namespace {
 
 constexpr int kOutputFd = 3;  // ffmpeg's fd for the output: it opens /dev/fd/3
 
-void ignore_sigpipe() {
-  struct sigaction old {};
-  if (sigaction(SIGPIPE, nullptr, &old) != 0 || (old.sa_flags & SA_SIGINFO) || old.sa_handler != SIG_DFL) return;
-  struct sigaction ignore {};
-  ignore.sa_handler = SIG_IGN;
-  sigemptyset(&ignore.sa_mask);
-  sigaction(SIGPIPE, &ignore, nullptr);
-}
-
 bool seekable(int fd) {
   struct stat info {};
   return ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode);
@@ -39,29 +32,9 @@ bool seekable(int fd) {
 
 }  // namespace
 
-std::string find_program(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  std::string dirs = path ? path : "/usr/bin:/bin";
-  std::size_t start = 0;
-  while (start <= dirs.size()) {
-    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
-    const std::string dir = end > start ? dirs.substr(start, end - start) : ".";
-    const std::string candidate = dir + "/" + program;
-    struct stat info {};
-    if (::stat(candidate.c_str(), &info) == 0 && S_ISREG(info.st_mode) && ::access(candidate.c_str(), X_OK) == 0)
-      return candidate;
-    start = end + 1;
-  }
-  return {};
-}
-
 VideoSink::VideoSink(const std::string& path, VideoKind kind, int width, int height, double fps)
-    : path_(path), width_(width), height_(height) {
-  const std::string ffmpeg = find_program("ffmpeg");
-  if (ffmpeg.empty())
-    throw UserError(SourcePos{path, 0}, std::string("writing a video (") + video_description(kind) +
-                                            ") needs the ffmpeg program, which is not on the PATH; install it "
-                                            "(scripts/install-deps.sh does), or write PNG frames (--output NAME.png)");
+    : path_(path), kind_(kind), width_(width), height_(height) {
+  const std::string ffmpeg = "ffmpeg";  // found on $PATH by posix_spawnp
   out_ = std::make_unique<OutputFile>(path);
   VideoRequest request;
   request.kind = kind;
@@ -88,16 +61,22 @@ VideoSink::VideoSink(const std::string& path, VideoKind kind, int width, int hei
   if (stderr_fd_ >= 0) posix_spawn_file_actions_adddup2(&actions, stderr_fd_, 2);
   posix_spawn_file_actions_adddup2(&actions, out_->descriptor(), kOutputFd);
   pid_t pid = -1;
-  const int spawned = ::posix_spawn(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  const int spawned = ::posix_spawnp(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(in[0]);
   if (spawned != 0) {
+    // The destructor does not run for a constructor that throws: everything opened goes here
+    // (out_, a member, removes its temporary itself).
     ::close(in[1]);
+    if (stderr_fd_ >= 0) ::close(stderr_fd_), stderr_fd_ = -1;
+    if (spawned == ENOENT)
+      throw UserError(SourcePos{path, 0}, std::string("writing a video (") + video_description(kind) +
+                                              ") needs the ffmpeg program, which is not on the PATH; install it "
+                                              "(scripts/install-deps.sh does), or write PNG frames (--output NAME.png)");
     throw UserError(SourcePos{path, 0}, "cannot start " + ffmpeg + ": " + std::strerror(spawned));
   }
   pid_ = pid;
   stdin_fd_ = in[1];
-  ignore_sigpipe();
 }
 
 VideoSink::~VideoSink() {
@@ -119,18 +98,18 @@ int VideoSink::wait_for_ffmpeg() {
   return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 1;
 }
 
-// The last non-empty line ffmpeg printed (it prints only errors: -loglevel error).
+// Of what ffmpeg printed (it prints only errors: -loglevel error), the line that says why
+// (output/video_check.hpp): a system error such as "No space left on device" wins over the
+// summary line ffmpeg ends with.
 std::string VideoSink::ffmpeg_message() const {
   if (stderr_fd_ < 0) return {};
   const off_t size = ::lseek(stderr_fd_, 0, SEEK_END);
   if (size <= 0) return {};
-  const off_t from = size > 4096 ? size - 4096 : 0;
+  const off_t from = size > 16384 ? size - 16384 : 0;
   std::string text(static_cast<std::size_t>(size - from), '\0');
   const ssize_t n = ::pread(stderr_fd_, text.data(), text.size(), from);
   text.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) text.pop_back();
-  const auto newline = text.find_last_of("\r\n");
-  return newline == std::string::npos ? text : text.substr(newline + 1);
+  return ffmpeg_reason(text);
 }
 
 void VideoSink::fail(const std::string& what, int status) {
@@ -154,7 +133,8 @@ void VideoSink::write(int /*index*/, Image&& frame) {
   const char* data = reinterpret_cast<const char*>(frame.pixels.data());
   std::size_t left = frame.pixels.size();
   while (left > 0) {
-    const ssize_t n = ::write(stdin_fd_, data, left);
+    // A dead ffmpeg gives EPIPE; SIGPIPE stays blocked for this write only (cg/pipe_write.hpp).
+    const ssize_t n = write_without_sigpipe(stdin_fd_, data, left);
     if (n < 0) {
       if (errno == EINTR) continue;
       stop_and_fail(errno == EPIPE ? "the encoding stopped" : std::string("cannot feed ffmpeg (") + std::strerror(errno) + ")");
@@ -172,6 +152,17 @@ void VideoSink::finish() {
   stdin_fd_ = -1;
   const int status = wait_for_ffmpeg();
   if (status != 0) fail("the encoding failed", status);
+  // ffmpeg can exit 0 having written a truncated file (a full disk): read back, it must be a
+  // whole file of its container before it replaces anything (output/video_check.hpp).
+  if (const std::string problem = incomplete_video(out_->descriptor(), kind_); !problem.empty()) {
+    const std::string said = ffmpeg_message();
+    out_.reset();  // the temporary goes
+    throw UserError(SourcePos{path_, 0}, "the encoding failed after " + std::to_string(frames_) +
+                                             " frames: ffmpeg exited with success but wrote " + problem +
+                                             (said.empty() ? "" : "; ffmpeg: " + said));
+  }
+  // A FIFO or device cannot be read back: what ffmpeg said, if anything, is passed on.
+  if (out_->in_place()) warning_ = ffmpeg_message();
   struct stat info {};
   if (::fstat(out_->descriptor(), &info) == 0) bytes_ = static_cast<std::uint64_t>(info.st_size);
   in_place_ = out_->in_place();

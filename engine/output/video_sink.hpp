@@ -11,8 +11,11 @@
 //    or SIGHUP (OutputFile's handlers) leaves no file behind;
 //  - a missing ffmpeg is one error naming the output, raised by the constructor, before any
 //    frame is drawn.
-// Writing to a dead ffmpeg gives EPIPE, not SIGPIPE: the process ignores SIGPIPE once a video
-// sink exists (when it had the default action).
+//  - ffmpeg's exit status is not trusted alone: a regular file must read back as a whole file of
+//    its container (output/video_check.hpp) before it replaces anything;
+//  - ffmpeg is found on $PATH by posix_spawnp.
+// Writing to a dead ffmpeg gives EPIPE, not SIGPIPE: SIGPIPE is blocked around each write to its
+// pipe, in the writing thread only (cg/pipe_write.hpp); the process's SIGPIPE is left alone.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -43,6 +46,9 @@ class VideoSink final : public FrameSink {
   std::uint64_t bytes() const { return bytes_; }
   // Whether the output is a device or FIFO written in place (cg::OutputFile::in_place).
   bool in_place() const { return in_place_; }
+  // After finish() into a device or FIFO (which cannot be read back): what ffmpeg printed, if
+  // anything, for the caller to pass on; else empty.
+  const std::string& warning() const { return warning_; }
 
  private:
   // Throws "<what> after N frames: ffmpeg: <its last error line, or how it ended>"; the
@@ -53,6 +59,7 @@ class VideoSink final : public FrameSink {
   std::string ffmpeg_message() const;
 
   std::string path_;
+  VideoKind kind_;
   int width_, height_;
   std::unique_ptr<OutputFile> out_;
   int pid_ = -1;
@@ -61,10 +68,8 @@ class VideoSink final : public FrameSink {
   int frames_ = 0;
   std::uint64_t bytes_ = 0;
   bool in_place_ = false;
+  std::string warning_;
   Image last_;
 };
-
-// The full path of `program` on $PATH, or "" when it is not there (or not executable).
-std::string find_program(const std::string& program);
 
 }  // namespace cg::output

@@ -221,6 +221,33 @@ TEST_F(Video, ffmpeg_failing_midway_leaves_no_video_and_says_why) {
   EXPECT_EQ(new_files(), std::vector<std::string>{}) << "no video, no temporary";
 }
 
+TEST_F(Video, a_full_disk_is_named_though_ffmpeg_says_more_after_it) {
+  // ffmpeg's last line is its summary; the reason came before it and was lost.
+  const std::string path = fake_ffmpeg("cat >/dev/null; echo '[mp4 @ 0x5] Error writing trailer: No space left on device' >&2;"
+                                       " echo 'Conversion failed!' >&2; exit 1");
+  remember_files();
+  const auto r = engine({"--output", "out.mp4", "--frames", "3", "--size", "32x32"}, {path});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("ffmpeg: [mp4 @ 0x5] Error writing trailer: No space left on device"), std::string::npos) << r.err;
+  EXPECT_EQ(new_files(), std::vector<std::string>{});
+}
+
+TEST_F(Video, a_truncated_video_from_an_ffmpeg_that_exits_0_replaces_nothing) {
+  // A nearly full disk: ffmpeg wrote its ftyp and part of its mdat, no moov, and exited 0.
+  const std::string path = fake_ffmpeg("cat >/dev/null; printf '\\000\\000\\000\\020ftypisom\\000\\000\\000\\000"
+                                       "\\000\\001\\000\\000mdat' >&3; exit 0");
+  write_old_video("out.mp4");
+  remember_files();
+  const auto r = engine({"--output", "out.mp4", "--frames", "3", "--size", "32x32"}, {path});
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.err.find("out.mp4: the encoding failed after 3 frames: ffmpeg exited with success but wrote an MP4 "
+                       "whose mdat box reaches past its end: truncated"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(content("out.mp4"), "the old video\n");
+  EXPECT_EQ(new_files(), std::vector<std::string>{});
+}
+
 TEST_F(Video, ffmpeg_failing_at_the_end_leaves_no_video) {
   const std::string path = fake_ffmpeg("cat >/dev/null; echo 'fake-ffmpeg: Conversion failed!' >&2; exit 1");
   remember_files();

@@ -46,8 +46,14 @@ class OutputFile {
   void put_float(float value);
   void put_uint(std::uint64_t value);
 
-  // Flushes, closes and renames into place; throws UserError on any I/O failure (the first
-  // failed write's reason: "write failed: No space left on device").
+  // Flushes and closes the temporary (a device or FIFO: the output itself): every failure the
+  // content can cause (a full disk, a pipe's reader that quit) happens here, and throws
+  // UserError as commit() does. Nothing is replaced yet: a set of files (a .gltf, its .bin and
+  // images) completes every part first, then commits them, so a failure replaces none.
+  // Nothing more may be put() after it.
+  void complete();
+  // complete() if not yet done, then renames into place; throws UserError on any I/O failure
+  // (the first failed write's reason: "write failed: No space left on device").
   void commit();
   std::uint64_t bytes_written() const { return written_ + used_; }
   const std::string& path() const { return path_; }
@@ -72,6 +78,7 @@ class OutputFile {
   std::string path_;
   int fd_ = -1;
   bool in_place_ = false;
+  bool complete_ = false;    // complete() succeeded: only the rename is left
   int dir_fd_ = -1;          // the temporary's folder (temp-and-rename only)
   std::string temp_name_;    // within dir_fd_; empty while the temporary is unnamed
   bool unnamed_ = false;     // the temporary is an O_TMPFILE file until commit() names it
