@@ -50,18 +50,31 @@ class LineReader {
   [[noreturn]] void fail(const std::string& what) const { throw UserError(here(), what); }
 
  private:
+  // A line ends at "\n", "\r\n", or a lone "\r" (old Mac OS files: without it a whole
+  // CR-only file read as one line).
   bool take_line(std::string_view& line) {
     for (;;) {
       const char* begin = data_ + pos_;
       const std::size_t available = size_ - pos_;
-      if (const void* nl = std::memchr(begin, '\n', available)) {
-        const auto length = static_cast<std::size_t>(static_cast<const char*>(nl) - begin);
+      const auto* nl = static_cast<const char*>(std::memchr(begin, '\n', available));
+      const std::size_t until = nl ? static_cast<std::size_t>(nl - begin) : available;
+      const auto* cr = static_cast<const char*>(std::memchr(begin, '\r', until));
+      std::size_t length = 0, skip = 0;  // the line's bytes, and its line break's
+      if (cr && cr + 1 < begin + available) {  // what follows the '\r' is known
+        length = static_cast<std::size_t>(cr - begin);
+        skip = cr + 1 == nl ? 2 : 1;
+      } else if (!cr && nl) {
+        length = until;
+        skip = 1;
+      }
+      if (skip > 0) {
         if (length > kMaxLineBytes) too_long();
         line = std::string_view(begin, length);
-        pos_ += length + 1;
+        pos_ += length + skip;
         return true;
       }
-      if (size_ - pos_ > kMaxLineBytes) too_long();
+      // No whole line break yet (a '\r' last may be half of "\r\n"): read on.
+      if (available > kMaxLineBytes) too_long();
       if (!refill()) {
         if (size_ == pos_) return false;
         line = std::string_view(data_ + pos_, size_ - pos_);  // last line, no newline

@@ -17,12 +17,13 @@ struct Lines {
   std::size_t pos = 0;
   int line = 0;
 
+  // A line ends at "\n", "\r\n" or a lone "\r" (old Mac OS files), as in the model readers.
   bool next(std::string_view& out) {
     while (pos < text.size()) {
-      auto end = text.find('\n', pos);
+      auto end = text.find_first_of("\r\n", pos);
       if (end == std::string_view::npos) end = text.size();
       out = trim(text.substr(pos, end - pos));
-      pos = end + 1;
+      pos = end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
       ++line;
       if (!out.empty()) return true;
     }

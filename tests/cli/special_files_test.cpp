@@ -254,6 +254,29 @@ TEST_P(SpecialInputs, are_refused_at_once_as_scene_patch_model_and_texture) {
   EXPECT_FALSE(fs::exists(path("out.3d.indexed")));
 }
 
+TEST_P(SpecialInputs, are_named_as_a_gltf_buffer_and_as_an_obj_texture) {
+  if (GetParam().needs_root) SKIP_UNLESS_ROOT();
+  make_input();
+  const std::string name = GetParam().name;
+  // A triangle whose buffer is the special file (it was "File not found").
+  spill(path("m.gltf"), "{\"asset\":{\"version\":\"2.0\"},\"nodes\":[{\"mesh\":0}],\"meshes\":[{\"primitives\":"
+                        "[{\"attributes\":{\"POSITION\":0}}]}],\"buffers\":[{\"byteLength\":36,\"uri\":\"" + name +
+                        "\"}],\"bufferViews\":[{\"buffer\":0,\"byteLength\":36}],\"accessors\":[{\"bufferView\":0,"
+                        "\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}]}");
+  spill(path("gltf.xml"), scene_with("<model file=\"m.gltf\"/>"));
+  const ProcessResult buffer = engine({"gltf.xml", "--headless", "--output", "out.png", "--size", "16x16"});
+  EXPECT_EQ(buffer.exit_code, 1);
+  EXPECT_NE(buffer.err.find(name + ": is " + GetParam().kind), std::string::npos) << buffer.err;
+  // An OBJ's material naming it as its texture (it was "does not exist"): drawn without it.
+  spill(path("m.obj"), "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n");
+  spill(path("m.mtl"), "newmtl a\nKd 1 0 0\nmap_Kd " + name + "\n");
+  spill(path("obj.xml"), scene_with("<model file=\"m.obj\"/>"));
+  const ProcessResult texture = engine({"obj.xml", "--headless", "--output", "out.png", "--size", "16x16"});
+  EXPECT_EQ(texture.exit_code, 0) << texture.err;
+  EXPECT_NE(texture.err.find("names the texture \"" + name + "\", which is " + GetParam().kind), std::string::npos)
+      << texture.err;
+}
+
 INSTANTIATE_TEST_SUITE_P(Kinds, SpecialInputs, ::testing::ValuesIn(kInputs),
                          [](const auto& info) { return std::string(info.param.name); });
 
@@ -269,6 +292,67 @@ TEST_F(SpecialFiles, a_sparse_two_gigabyte_patch_is_refused_from_its_size) {
   const ProcessResult r = generator({"patch", "flat.patch", "3", "out.3d"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "generator: flat.patch: the patch file is 2.0 GiB; the limit is 64.0 MiB\n");
+}
+
+TEST_F(SpecialFiles, a_sparse_two_gigabyte_gltf_is_refused_from_its_first_bytes) {
+  // Read whole, it took 10 s and 2 GB before its first four bytes were looked at.
+  for (const char* name : {"m.glb", "m.gltf"}) {
+    spill(path(name), "");
+    std::filesystem::resize_file(path(name), (std::uintmax_t{2} << 30) - 1);
+    spill(path("model.xml"), scene_with("<model file=\"" + std::string(name) + "\"/>"));
+    const ProcessResult r = engine({"model.xml", "--headless", "--output", "out.png", "--size", "16x16"});
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find(std::string(name) == "m.glb" ? "a .glb starts with \"glTF\"" : "a .gltf is JSON"),
+              std::string::npos)
+        << r.err;
+  }
+}
+
+// Opens `name` (a FIFO) for reading before the writer starts, reads until some bytes came, then
+// quits: what a `| head -c 1` does to a program.
+class QuittingReader {
+ public:
+  explicit QuittingReader(const std::string& fifo) : fd_(::open(fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)) {
+    thread_ = std::thread([this] {
+      char buf[16];
+      for (;;) {
+        pollfd p{fd_, POLLIN, 0};
+        if (::poll(&p, 1, kSeconds * 1000) <= 0) break;
+        if (::read(fd_, buf, sizeof buf) > 0) break;
+      }
+      ::close(fd_);
+    });
+  }
+  ~QuittingReader() { thread_.join(); }
+
+ private:
+  int fd_;
+  std::thread thread_;
+};
+
+TEST_F(SpecialFiles, a_fifo_whose_reader_quits_gets_one_broken_pipe_message_from_every_writer) {
+  // They ended silently with status 141 (SIGPIPE); the video path alone said "Broken pipe".
+  make_fifo("pipe");
+  const std::string said = "pipe: write failed: Broken pipe (the program reading it quit)";
+  {
+    QuittingReader reader(path("pipe"));
+    const ProcessResult g = generator({"sphere", "1", "300", "300", "pipe"});
+    EXPECT_EQ(g.exit_code, 1);
+    EXPECT_EQ(g.err, "generator: " + said + "\n");
+  }
+  // (A PNG frame goes through the same in-place output; one small enough to fit the pipe's
+  // buffer is written whole before the reader quits, so it is not tried here.)
+  fs::rename(path("pipe"), path("pipe.glb"));
+  spill(path("big.xml"), scene_with("<model file=\"big.3d\"/>"));
+  ASSERT_EQ(generator({"sphere", "1", "200", "200", "big.3d"}).exit_code, 0);
+  {
+    QuittingReader reader(path("pipe.glb"));
+    const ProcessResult e = engine({"big.xml", "--export", "pipe.glb"});
+    EXPECT_EQ(e.exit_code, 1);
+    EXPECT_NE(e.err.find("pipe.glb: write failed: Broken pipe (the program reading it quit)"), std::string::npos)
+        << e.err;
+  }
+  EXPECT_TRUE(is_fifo("pipe.glb"));
 }
 
 TEST_F(SpecialFiles, a_model_header_over_a_sparse_hole_fails_without_taking_its_promised_memory) {

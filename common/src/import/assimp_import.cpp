@@ -1,6 +1,8 @@
 // PLY, STL and Wavefront OBJ (with its .mtl materials) through assimp. assimp is handed a file
 // only after a check of its own that what the file states matches what it holds (ply_check.cpp,
 // the STL size rule, the project's OBJ reader), so a lying count never reaches an allocation.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -79,6 +81,13 @@ constexpr std::uint64_t kMaxSideFileBytes = std::uint64_t{1} << 30;  // a materi
 // first "newmtl" on. A library that cannot be read is recorded (problem()) for the caller to
 // report, and one that is not there too (missing()), for a warning; assimp gets an empty
 // library for either.
+// What `path` is when it exists and is not a regular file ("a character device"); else empty.
+std::string kind_if_not_a_file(const std::string& path) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) return {};
+  return non_regular_kind(info.st_mode);
+}
+
 class FolderIO : public Assimp::DefaultIOSystem {
  public:
   explicit FolderIO(std::string folder) : folder_(std::move(folder)) {}
@@ -254,8 +263,15 @@ class Converter {
         Texture t;
         t.file = (p.is_absolute() ? p : folder_ / p).lexically_normal().string();
         t.name = t.file;
-        out_.textures.push_back(std::move(t));
-        m.texture = static_cast<int>(out_.textures.size() - 1);
+        // Something there that is not a file (/dev/zero, a FIFO, a folder) is named for what it
+        // is, and left out as a missing texture is (the scene loader reports a missing one).
+        if (const std::string kind = kind_if_not_a_file(t.file); !kind.empty()) {
+          out_.warnings.push_back(name_ + ": warning: its material library names the texture " + cg::quoted(file) +
+                                  ", which is " + kind + ", not an image file; drawn without it");
+        } else {
+          out_.textures.push_back(std::move(t));
+          m.texture = static_cast<int>(out_.textures.size() - 1);
+        }
       }
       out_.materials.push_back(m);
       mine = static_cast<int>(out_.materials.size() - 1);

@@ -1,0 +1,7 @@
+<world>
+  <group>
+    <models>
+      <model file="m.obj"/>
+    </models>
+  </group>
+</world>
