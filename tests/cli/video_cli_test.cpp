@@ -156,6 +156,19 @@ TEST_F(Video, a_fifo_named_as_the_video_is_written_in_place) {
   EXPECT_NE(p.find("nb_read_frames=12\n"), std::string::npos) << p;
 }
 
+TEST_F(Video, into_a_fifo_what_ffmpeg_said_is_passed_on) {
+  // A FIFO cannot be read back to check the video: ffmpeg's own words are all there is.
+  const std::string path = fake_ffmpeg("cat >/dev/null; echo 'x' >&3; echo 'av_interleaved_write_frame(): Broken pipe' >&2; exit 0");
+  const std::string script = "mkfifo pipe.mp4 && { cat pipe.mp4 > got.mp4 & } && DISPLAY= " + path + " '" +
+                             std::string(CG_ENGINE_EXE) + "' '" + scene_ +
+                             "' --headless --output pipe.mp4 --frames 3 --size 32x32; status=$?; wait; exit $status";
+  const auto r = run_process({"/bin/bash", "-c", script}, dir_);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("engine: pipe.mp4: warning: ffmpeg said: av_interleaved_write_frame(): Broken pipe"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST_F(Video, the_mp4_has_its_index_in_front_for_browsers) {
   ASSERT_EQ(engine({"--output", "web.mp4", "--frames", "5", "--size", "64x64"}).exit_code, 0);
   const std::string bytes = cg::read_file(dir_ + "/web.mp4");

@@ -27,10 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
+std::string slurp(const std::string& path) { return cg::read_file(path); }
 void spill(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 std::string scratch() {
