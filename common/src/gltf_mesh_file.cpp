@@ -4,6 +4,7 @@
 
 #include "cg/error.hpp"
 #include "cg/gltf.hpp"
+#include "cg/input_file.hpp"
 #include "cg/version.hpp"
 
 namespace cg::gltf {
@@ -27,7 +28,12 @@ std::uint64_t write_mesh_file(const std::string& path, const Mesh& mesh) {
   const int node = doc.push("nodes", {{"name", name}, {"mesh", gl_mesh}});
   doc.json["scene"] = doc.push("scenes", {{"nodes", Json::array({node})}});
   std::uint64_t bytes = 0;
-  for (const std::string& file : write_gltf(doc, path)) {
+  // The .bin beside a .gltf is never a file the run read (the generator's patch file, say).
+  const auto never_an_input = [](const std::string& file) {
+    if (const std::string read = input_read_as(file); !read.empty())
+      throw UserError(SourcePos{file, 0}, "is " + read + " of this run; an output never overwrites an input");
+  };
+  for (const std::string& file : write_gltf(doc, path, never_an_input)) {
     std::error_code ec;
     const auto size = std::filesystem::file_size(file, ec);
     if (!ec) bytes += size;
