@@ -6,6 +6,7 @@
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -91,6 +92,27 @@ TEST_F(InputFiles, any_block_size_reads_the_same_mesh) {
       const cg::Mesh m = cg::read_model_file(path(name), block);
       EXPECT_EQ(m.vertices, whole.vertices) << name << " in blocks of " << block;
       EXPECT_EQ(m.indices, whole.indices) << name << " in blocks of " << block;
+    }
+  }
+}
+
+TEST_F(InputFiles, lf_crlf_and_lone_cr_line_endings_read_the_same_mesh_in_any_block_size) {
+  const cg::Mesh sphere = cg::primitives::sphere(1, 6, 5);
+  for (const char* name : {"s.3d.indexed", "s.obj"}) {
+    cg::write_model_file(path(name), sphere, std::string(name) == "s.obj" ? cg::ModelFormat::kObj : cg::ModelFormat::kIndexed);
+    const std::string lf = cg::read_file(path(name));
+    std::string crlf, cr = lf;
+    for (char c : lf) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    std::replace(cr.begin(), cr.end(), '\n', '\r');
+    const cg::Mesh whole = cg::read_model_file(path(name));
+    for (const std::string& text : {crlf, cr}) {
+      write(name, text);
+      // Blocks of 1 and 2 bytes split every "\r\n" across a block boundary somewhere.
+      for (std::size_t block : {1u, 2u, 7u, 4093u}) {
+        const cg::Mesh m = cg::read_model_file(path(name), block);
+        EXPECT_EQ(m.vertices, whole.vertices) << name << " in blocks of " << block;
+        EXPECT_EQ(m.indices, whole.indices) << name << " in blocks of " << block;
+      }
     }
   }
 }
