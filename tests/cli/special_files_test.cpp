@@ -340,8 +340,14 @@ TEST_F(SpecialFiles, a_fifo_whose_reader_quits_gets_one_broken_pipe_message_from
     EXPECT_EQ(g.exit_code, 1);
     EXPECT_EQ(g.err, "generator: " + said + "\n");
   }
-  // (A PNG frame goes through the same in-place output; one small enough to fit the pipe's
-  // buffer is written whole before the reader quits, so it is not tried here.)
+  {
+    // 4096x4096: a PNG of about 260 KB, more than the pipe's buffer holds (a small one would be
+    // written whole before the reader quits).
+    QuittingReader reader(path("pipe"));
+    const ProcessResult frame = engine({"scene.xml", "--headless", "--output", "pipe", "--size", "4096x4096"});
+    EXPECT_EQ(frame.exit_code, 1);
+    EXPECT_NE(frame.err.find(said), std::string::npos) << frame.err;
+  }
   fs::rename(path("pipe"), path("pipe.glb"));
   spill(path("big.xml"), scene_with("<model file=\"big.3d\"/>"));
   ASSERT_EQ(generator({"sphere", "1", "200", "200", "big.3d"}).exit_code, 0);
