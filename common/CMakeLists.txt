@@ -4,7 +4,9 @@ add_library(cg_common STATIC
   src/text.cpp
   src/error.cpp
   src/input_file.cpp
+  src/inputs_read.cpp
   src/output_file.cpp
+  src/pipe_write.cpp
   src/float_text.cpp
   src/model_write.cpp
   src/model_read.cpp
@@ -92,6 +94,7 @@ add_library(cg_import STATIC
   src/import/import.cpp
   src/import/import_parts.cpp
   src/import/gltf_import.cpp
+  src/import/gltf_json_limits.cpp
   src/import/tinygltf_impl.cpp
   src/import/assimp_import.cpp
   src/import/ply_check.cpp

@@ -11,6 +11,7 @@
 
 #include "cg/error.hpp"
 #include "cg/model_io.hpp"
+#include "cg/input_file.hpp"
 #include "cg/output_file.hpp"
 #include "cg/text.hpp"
 #include "cg/version.hpp"
@@ -118,12 +119,16 @@ const char* format_name(cg::ModelFormat format) {
 // Plans, builds and writes the model; returns the exit status.
 int generate(Request r) {
   try {
+    cg::record_inputs_read();  // the patch file: never written over (cg/input_file.hpp)
     const cg::generator::Plan plan = r.command->plan(r.values);
     // The name as given must be writable before ".indexed" is added to it ("." is a folder, not
     // a file to be called "..indexed"); checked before the work, not after.
     cg::check_output_path(r.out);
     const cg::ModelFormat format = cg::format_for_path(r.out, r.indexed || plan.always_indexed);
     if (format == cg::ModelFormat::kIndexed && !ends_with(r.out, ".indexed")) r.out += ".indexed";
+    if (const std::string read = cg::input_read_as(r.out); !read.empty())
+      return usage_error("the output " + cg::shown_path(r.out) + " is " + read +
+                         " of this run; an output never overwrites an input");
 
     const double estimate = estimated_bytes(plan, format);
     if (estimate > kMaxOutputBytes || plan.vertices > 0xffffffffull)

@@ -158,6 +158,19 @@ TEST_F(Video, a_fifo_named_as_the_video_is_written_in_place) {
   EXPECT_NE(p.find("nb_read_frames=12\n"), std::string::npos) << p;
 }
 
+TEST_F(Video, into_a_fifo_what_ffmpeg_said_is_passed_on) {
+  // A FIFO cannot be read back to check the video: ffmpeg's own words are all there is.
+  const std::string path = fake_ffmpeg("cat >/dev/null; echo 'x' >&3; echo 'av_interleaved_write_frame(): Broken pipe' >&2; exit 0");
+  const std::string script = "mkfifo pipe.mp4 && { cat pipe.mp4 > got.mp4 & } && DISPLAY= " + path + " '" +
+                             std::string(CG_ENGINE_EXE) + "' '" + scene_ +
+                             "' --headless --output pipe.mp4 --frames 3 --size 32x32; status=$?; wait; exit $status";
+  const auto r = run_process({"/bin/bash", "-c", script}, dir_);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("engine: pipe.mp4: warning: ffmpeg said: av_interleaved_write_frame(): Broken pipe"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST_F(Video, the_mp4_has_its_index_in_front_for_browsers) {
   ASSERT_EQ(engine({"--output", "web.mp4", "--frames", "5", "--size", "64x64"}).exit_code, 0);
   const std::string bytes = cg::read_file(dir_ + "/web.mp4");
@@ -221,6 +234,33 @@ TEST_F(Video, ffmpeg_failing_midway_leaves_no_video_and_says_why) {
   EXPECT_NE(r.err.find("ffmpeg: fake-ffmpeg: No space left on device"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_EQ(new_files(), std::vector<std::string>{}) << "no video, no temporary";
+}
+
+TEST_F(Video, a_full_disk_is_named_though_ffmpeg_says_more_after_it) {
+  // ffmpeg's last line is its summary; the reason came before it and was lost.
+  const std::string path = fake_ffmpeg("cat >/dev/null; echo '[mp4 @ 0x5] Error writing trailer: No space left on device' >&2;"
+                                       " echo 'Conversion failed!' >&2; exit 1");
+  remember_files();
+  const auto r = engine({"--output", "out.mp4", "--frames", "3", "--size", "32x32"}, {path});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("ffmpeg: [mp4 @ 0x5] Error writing trailer: No space left on device"), std::string::npos) << r.err;
+  EXPECT_EQ(new_files(), std::vector<std::string>{});
+}
+
+TEST_F(Video, a_truncated_video_from_an_ffmpeg_that_exits_0_replaces_nothing) {
+  // A nearly full disk: ffmpeg wrote its ftyp and part of its mdat, no moov, and exited 0.
+  const std::string path = fake_ffmpeg("cat >/dev/null; printf '\\000\\000\\000\\020ftypisom\\000\\000\\000\\000"
+                                       "\\000\\001\\000\\000mdat' >&3; exit 0");
+  write_old_video("out.mp4");
+  remember_files();
+  const auto r = engine({"--output", "out.mp4", "--frames", "3", "--size", "32x32"}, {path});
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.err.find("out.mp4: the encoding failed after 3 frames: ffmpeg exited with success but wrote an MP4 "
+                       "whose mdat box reaches past its end: truncated"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(content("out.mp4"), "the old video\n");
+  EXPECT_EQ(new_files(), std::vector<std::string>{});
 }
 
 TEST_F(Video, ffmpeg_failing_at_the_end_leaves_no_video) {
