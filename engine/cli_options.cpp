@@ -33,11 +33,18 @@ int parse_count(const std::string& flag, const std::string& value, int min, int 
   return static_cast<int>(*v);
 }
 
+// false for `first`, true for `second`; anything else is refused naming both.
+bool parse_choice(const std::string& flag, const std::string& value, const char* first, const char* second) {
+  if (value == first) return false;
+  if (value == second) return true;
+  throw ArgumentError(flag + " needs " + first + " or " + second + ", got " + quoted(value));
+}
+
 }  // namespace
 
 EngineOptions parse_engine_options(const std::vector<std::string>& args) {
   EngineOptions o;
-  bool wants_frames = false, wants_fps = false, wants_cycle = false;
+  bool wants_frames = false, wants_fps = false, wants_cycle = false, wants_export_kind = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -71,6 +78,8 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
     else if (a == "--no-ui") o.ui = false;
     else if (a == "--export") o.export_path = value();
     else if (a == "--export-cycle") o.export_cycle = parse_number(a, value(), 0.001, 1e6), wants_cycle = true;
+    else if (a == "--export-animation") o.export_loops = parse_choice(a, value(), "cycle", "loops"), wants_export_kind = true;
+    else if (a == "--export-interpolation") o.export_cubic = parse_choice(a, value(), "linear", "cubic"), wants_export_kind = true;
     else if (a.size() > 1 && a[0] == '-') throw ArgumentError("unknown option " + shown_name(a));
     else if (o.scene_file.empty()) o.scene_file = a;
     else throw ArgumentError("only one scene file, got " + quoted(o.scene_file) + " and " + quoted(a));
@@ -80,6 +89,10 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
   if (!o.export_path.empty() && !gltf::is_gltf_path(o.export_path))
     throw ArgumentError("--export needs a FILE.glb or FILE.gltf, got " + quoted(o.export_path));
   if (wants_cycle && o.export_path.empty()) throw ArgumentError("--export-cycle is for --export");
+  if (wants_export_kind && o.export_path.empty())
+    throw ArgumentError("--export-animation and --export-interpolation are for --export");
+  if (wants_cycle && o.export_loops)
+    throw ArgumentError("--export-cycle is for --export-animation cycle (loops are each one period long)");
   if (o.headless && o.output.empty())
     throw ArgumentError("--headless needs --output FILE.png (or a video: FILE.mp4, FILE.webm, FILE.gif)");
   if (!o.headless && !o.output.empty()) throw ArgumentError("--output is for --headless");
@@ -125,7 +138,14 @@ std::string engine_usage() {
          "  --export FILE.glb|FILE.gltf   write the scene as glTF 2.0 (no window; no display\n"
          "                    needed): nodes, meshes, materials, textures, lights, camera and\n"
          "                    the animation over the scene's common cycle (docs/formats.md)\n"
-         "  --export-cycle S  the exported animation's length in seconds (default: the common cycle)\n"
+         "  --export-animation cycle|loops   cycle (default): one animation over the common\n"
+         "                    cycle, what Blender and assimp play; loops: one animation a distinct\n"
+         "                    period, one period long, each looped by the player (exact at any\n"
+         "                    time, far smaller; three.js, Babylon.js, the web viewer)\n"
+         "  --export-cycle S  the cycle layout's length in seconds (default: the common cycle)\n"
+         "  --export-interpolation linear|cubic   path keys: linear (default; placed adaptively,\n"
+         "                    every player reads them) or CUBICSPLINE at the control points (read\n"
+         "                    right by three.js and Babylon.js, not by Blender 3.x or assimp 5.x)\n"
          "  --help, --version\n";
 }
 

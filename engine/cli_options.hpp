@@ -5,7 +5,8 @@
 //     [--time T] [--size WxH] [--frames N --fps F] [--wireframe] [--axes] [--curves]
 //     [--no-lighting] [--no-textures] [--no-cull] [--no-frustum-culling] [--mipmaps]
 //   engine SCENE.xml [--no-ui] [--script FILE]        the window without its panel / scripted
-//   engine SCENE.xml --export out.glb [--export-cycle S]   the scene as glTF 2.0
+//   engine SCENE.xml --export out.glb [--export-animation cycle|loops] [--export-cycle S]
+//     [--export-interpolation linear|cubic]                 the scene as glTF 2.0
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,8 +38,12 @@ struct EngineOptions {
 
   // --export FILE.glb|FILE.gltf: write the scene as glTF 2.0 (no window; with --headless, the
   // frames too). --export-cycle S: the animation's length (0: the scene's common cycle).
+  // --export-animation cycle|loops: one animation over the common cycle, or one a period
+  // (export/scene_export.hpp). --export-interpolation cubic: CUBICSPLINE path keys.
   std::string export_path;
   double export_cycle = 0.0;
+  bool export_loops = false;
+  bool export_cubic = false;
 };
 
 class ArgumentError : public std::runtime_error {

@@ -18,11 +18,19 @@ std::string count(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+std::string shown_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 }  // namespace
 
 int run_export(const scene::Scene& scene, const EngineOptions& options) {
   gltf_export::ExportOptions export_options;
   export_options.cycle = options.export_cycle;
+  export_options.layout = options.export_loops ? gltf_export::AnimationLayout::kLoops : gltf_export::AnimationLayout::kCycle;
+  export_options.cubic_translations = options.export_cubic;
   // Every file the export writes (the .gltf's .bin and images beside it too) is checked before
   // any is: never one of the run's inputs, always a name that can be written.
   const RunInputs inputs(scene, options.script);
@@ -50,11 +58,23 @@ int run_export(const scene::Scene& scene, const EngineOptions& options) {
     if (s.translation_channels > 0)
       std::snprintf(position, sizeof position, "%.3g units (%.2g of the path's size), ", s.worst_position_error,
                     s.worst_relative_position_error);
-    std::printf("animation: %s, %zu keys, repeating every %g s%s; largest deviation from the engine between keys: "
-                "%s%.3g degrees\n",
-                count(s.channels, "channel", "channels").c_str(), s.keys, s.cycle,
-                s.seamless ? " (the common cycle: seamless)" : "", position, s.worst_angle_error_degrees);
-    if (!s.seamless) std::printf("animation: %s\n", s.cycle_note.c_str());
+    std::string layout;
+    if (options.export_loops) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "%s, one a period (%g s to %g s), each looped by the player%s",
+                    count(s.animations, "loop", "loops").c_str(), s.shortest_period, s.longest_period,
+                    s.seamless ? "" : " (no common cycle within the limit; each loop stays exact on its own)");
+      layout = buf;
+      if (s.seamless) layout += ", together repeating every " + shown_number(s.cycle) + " s";
+      layout += "; drift from the engine at most " + shown_number(s.loop_drift_laps) + " laps an hour";
+    } else {
+      layout = "1 animation repeating every " + shown_number(s.cycle) + " s" +
+               (s.seamless ? " (the common cycle: seamless)" : "");
+    }
+    std::printf("animation: %s; %s, %zu keys; largest deviation from the engine between keys: %s%.3g degrees\n",
+                layout.c_str(), count(s.channels, "channel", "channels").c_str(), s.keys, position,
+                s.worst_angle_error_degrees);
+    if (!s.seamless && !options.export_loops) std::printf("animation: %s\n", s.cycle_note.c_str());
   }
   return 0;
 }

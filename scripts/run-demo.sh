@@ -15,7 +15,8 @@ cd "$build/examples"
 # The demo as glTF 2.0 too (animated; opens in Blender, three.js and online viewers).
 if [ "${DEMO_EXPORT:-1}" != 0 ]; then
   mkdir -p "$root/out"
-  "$build/engine/engine" "$scene" --export "$root/out/solar.glb"
+  # One animation a period, each looped on its own (1.9 MiB; one over the cycle is 117 MiB).
+  "$build/engine/engine" "$scene" --export "$root/out/solar.glb" --export-animation loops
 fi
 if [ -n "${DISPLAY:-}" ] && "$build/engine/engine" --check-display 2>/dev/null; then
   exec "$build/engine/engine" "$scene" "$@"

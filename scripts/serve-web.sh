@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Opens a scene in the browser: exports it as glTF 2.0 (the solar system demo when no file is
-# given), installs the web viewer (web/: three.js from its lock file) into the build folder, and
-# serves both on 127.0.0.1, printing the URL to open. Ctrl-C stops the server.
+# Opens a scene in the browser: exports it as glTF 2.0 (the demo when no file is given; one
+# animation a period, each looping on its own: --export-animation loops), installs the web viewer
+# (web/: three.js from its lock file) into the build folder, and serves both on 127.0.0.1,
+# printing the URL to open. Ctrl-C stops the server.
 #   scripts/serve-web.sh [SCENE.xml | FILE.glb | FILE.gltf] [--port N]
 # A .glb or .gltf is served from its own folder (a .gltf's .bin and images beside it). The port
 # defaults to 8000 (or $PORT); a port in use moves to the next free one.
@@ -18,7 +19,7 @@ while (($#)); do
       shift 2
       ;;
     -h | --help)
-      sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+      sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     -*)
@@ -47,12 +48,13 @@ encode() { node -e 'process.stdout.write(encodeURIComponent(process.argv[1]))' "
 case ${input,,} in
   "")
     # The demo's models and textures are in the build's examples folder.
-    (cd "$build/examples" && "$build/engine/engine" "$root/examples/solar.xml" --export "$scenes/solar.glb")
+    (cd "$build/examples" && "$build/engine/engine" "$root/examples/solar.xml" --export "$scenes/solar.glb" \
+      --export-animation loops)
     src=scenes/solar.glb
     ;;
   *.xml)
     name=$(basename "${input%.*}")
-    "$build/engine/engine" "$input" --export "$scenes/$name.glb"
+    "$build/engine/engine" "$input" --export "$scenes/$name.glb" --export-animation loops
     src=scenes/$(encode "$name.glb")
     ;;
   *.glb | *.gltf)

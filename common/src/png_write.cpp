@@ -39,7 +39,7 @@ bool opaque(const Image& image) {
 
 }  // namespace
 
-void encode_png(const Image& image, std::vector<std::uint8_t>& png) {
+void encode_png(const Image& image, std::vector<std::uint8_t>& png, PngEffort effort) {
   png.clear();
   std::unique_ptr<spng_ctx, FreeContext> ctx(spng_ctx_new(SPNG_CTX_ENCODER));
   if (!ctx) throw std::runtime_error("PNG encoding failed (out of memory)");
@@ -50,8 +50,10 @@ void encode_png(const Image& image, std::vector<std::uint8_t>& png) {
   header.bit_depth = 8;
   header.color_type = rgb ? SPNG_COLOR_TYPE_TRUECOLOR : SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
   check(spng_set_png_stream(ctx.get(), append, &png), "stream");
-  check(spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, 1), "level");
-  check(spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_SUB), "filter");
+  const bool small = effort == PngEffort::kSmall;
+  check(spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, small ? 9 : 1), "level");
+  check(spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, small ? SPNG_FILTER_CHOICE_ALL : SPNG_FILTER_CHOICE_SUB),
+        "filter");
   check(spng_set_ihdr(ctx.get(), &header), "header");
   check(spng_encode_image(ctx.get(), nullptr, 0, SPNG_FMT_PNG, SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE),
         "start");
@@ -70,10 +72,12 @@ void encode_png(const Image& image, std::vector<std::uint8_t>& png) {
   }
 }
 
-void write_png(const std::string& path, const Image& image) {
+void write_png(const std::string& path, const Image& image) { write_png(path, image, PngEffort::kFast); }
+
+void write_png(const std::string& path, const Image& image, PngEffort effort) {
   std::vector<std::uint8_t> png;
   try {
-    encode_png(image, png);
+    encode_png(image, png, effort);
   } catch (const std::runtime_error& e) {
     throw UserError(SourcePos{path, 0}, e.what());
   }

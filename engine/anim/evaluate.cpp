@@ -32,9 +32,16 @@ glm::vec3 safe_axis(glm::vec3 axis) {
 
 }  // namespace
 
-glm::mat4 transform_matrix(const scene::Transform& transform, double t) {
+glm::mat4 transform_matrix(const scene::Transform& transform, double t) { return TransformAt(transform)(t); }
+
+TransformAt::TransformAt(const scene::Transform& transform) : transform_(transform) {
+  if (const auto* path = std::get_if<scene::TimedTranslate>(&transform.op); path && path->align)
+    frames_.emplace_back(path->points);
+}
+
+glm::mat4 TransformAt::operator()(double t) const {
   return std::visit(
-      [t](const auto& op) -> glm::mat4 {
+      [t, this](const auto& op) -> glm::mat4 {
         using T = std::decay_t<decltype(op)>;
         const glm::mat4 identity(1.0f);
         if constexpr (std::is_same_v<T, scene::Translate>) {
@@ -50,11 +57,11 @@ glm::mat4 transform_matrix(const scene::Transform& transform, double t) {
           const double f = lap(t, op.period);
           const CurveSample s = catmull_rom_loop(op.points, f);
           glm::mat4 m = glm::translate(identity, s.position);
-          if (op.align) m = m * glm::mat4(PathFrames(op.points).at(f, s));
+          if (op.align) m = m * glm::mat4(frames_.front().at(f, s));
           return m;
         }
       },
-      transform.op);
+      transform_.op);
 }
 
 Animator::Animator(const scene::Scene& scene) : scene_(scene) {

@@ -43,6 +43,19 @@ struct Frame {
 // integrates each path once.
 glm::mat4 transform_matrix(const scene::Transform& transform, double t);
 
+// transform_matrix(transform, t) for many times t: an aligned path's frames are integrated once,
+// when it is built. The same t gives the same matrix as transform_matrix, bit for bit. The
+// Transform must outlive it.
+class TransformAt {
+ public:
+  explicit TransformAt(const scene::Transform& transform);
+  glm::mat4 operator()(double t) const;
+
+ private:
+  const scene::Transform& transform_;
+  std::vector<PathFrames> frames_;  // one for an aligned path, none otherwise
+};
+
 // Evaluates one Scene at any time, quickly: built once, it has every run of consecutive static
 // transforms of a group multiplied into one matrix, so a frame costs one product per run and per
 // timed transform. The Scene must outlive it and not change while it lives.

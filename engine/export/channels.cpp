@@ -25,16 +25,16 @@ double lap_fraction(double t, double period) {
   return f < 1.0 ? f : 0.0;
 }
 
-// The engine's transform at time t.
-glm::mat4 engine_matrix(const scene::Transform& transform, double t) {
-  return anim::transform_matrix(transform, t);
-}
-glm::dvec3 engine_position(const scene::Transform& transform, double t) {
-  return glm::dvec3(glm::vec3(engine_matrix(transform, t)[3]));
-}
-glm::dquat engine_rotation(const scene::Transform& transform, double t) {
-  return glm::normalize(glm::quat_cast(glm::dmat3(glm::mat3(engine_matrix(transform, t)))));
-}
+// The engine's transform at time t (anim::TransformAt: an aligned path's frames integrated once).
+class Engine {
+ public:
+  explicit Engine(const scene::Transform& transform) : at_(transform) {}
+  glm::dvec3 position(double t) const { return glm::dvec3(glm::vec3(at_(t)[3])); }
+  glm::dquat rotation(double t) const { return glm::normalize(glm::quat_cast(glm::dmat3(glm::mat3(at_(t))))); }
+
+ private:
+  anim::TransformAt at_;
+};
 
 // The angle between two rotations, in degrees, accurate for tiny angles too.
 double angle_degrees(const glm::dquat& a, const glm::dquat& b) {
@@ -47,6 +47,34 @@ glm::dquat slerp(glm::dquat a, glm::dquat b, double s) {
   // glTF's LINEAR rotation: the shortest arc between the keys (the spec's appendix on slerp).
   if (glm::dot(a, b) < 0.0) b = -b;
   return glm::normalize(glm::slerp(a, b, s));
+}
+
+// What Blender's importer (and assimp's users that blend components) play between two LINEAR
+// rotation keys instead: each component interpolated on its own, then normalised.
+glm::dquat nlerp(glm::dquat a, glm::dquat b, double s) {
+  if (glm::dot(a, b) < 0.0) b = -b;
+  return glm::normalize(a * (1.0 - s) + b * s);
+}
+
+// The larger of the two players' deviations from `want` between keys a and b, at fraction s.
+double rotation_gap(const glm::dquat& a, const glm::dquat& b, double s, const glm::dquat& want) {
+  return std::max(angle_degrees(slerp(a, b, s), want), angle_degrees(nlerp(a, b, s), want));
+}
+
+// Keys a lap of a timed rotate: quarter laps, or as many more (a multiple of 4) as keep a
+// normalised lerp between neighbours within `tolerance` degrees of the turn (a slerp is exact at
+// any spacing; 16 keys a lap keep the lerp within 0.014 degrees).
+int spin_keys_per_lap(double tolerance) {
+  for (int n = 4;; n += 4) {
+    const double step = 2.0 * 3.14159265358979323846 / n;
+    const glm::dquat a(1.0, 0.0, 0.0, 0.0), b = glm::angleAxis(step, glm::dvec3(0.0, 1.0, 0.0));
+    double worst = 0.0;
+    for (int j = 1; j < 16; ++j) {
+      const double s = j / 16.0;
+      worst = std::max(worst, angle_degrees(nlerp(a, b, s), glm::angleAxis(s * step, glm::dvec3(0.0, 1.0, 0.0))));
+    }
+    if (worst <= tolerance || n >= 360) return n;
+  }
 }
 
 // The key times of [0, cycle] for one lap's fractions `fractions` (sorted, in [0, 1)), repeated lap
@@ -143,7 +171,7 @@ std::size_t locate(const Channel& c, double t, double& s) {
 }
 
 // The largest deviation from the engine between the keys of `c`.
-double measure(const Channel& c, const scene::Transform& transform, int points) {
+double measure(const Channel& c, const Engine& engine, int points) {
   double worst = 0.0;
   for (std::size_t k = 0; k + 1 < c.times.size(); ++k) {
     const double t0 = c.times[k], t1 = c.times[k + 1];
@@ -151,37 +179,37 @@ double measure(const Channel& c, const scene::Transform& transform, int points) 
       const double s = static_cast<double>(j) / (points + 1);
       const double t = t0 + s * (t1 - t0);
       const double e = c.path == Path::kTranslation
-                           ? glm::length(translation_in(c, k, s) - engine_position(transform, t))
-                           : angle_degrees(rotation_in(c, k, s), engine_rotation(transform, t));
+                           ? glm::length(translation_in(c, k, s) - engine.position(t))
+                           : rotation_gap(value4(c, k), value4(c, k + 1), s, engine.rotation(t));
       worst = std::max(worst, e);
     }
   }
   return worst;
 }
 
-Channel rotation_channel(const scene::Transform& transform, const std::vector<double>& fractions, double period,
+Channel rotation_channel(const Engine& engine, const std::vector<double>& fractions, double period,
                          double cycle) {
   Channel c;
   c.path = Path::kRotation;
   c.times = key_times(fractions, period, cycle);
   glm::dquat previous;
   for (std::size_t k = 0; k < c.times.size(); ++k) {
-    const glm::dquat q = engine_rotation(transform, c.times[k]);
+    const glm::dquat q = engine.rotation(c.times[k]);
     push_quat(c.values, q, k ? &previous : nullptr);
     previous = value4(c, k);
   }
   return c;
 }
 
-Channel linear_translation(const scene::Transform& transform, const std::vector<double>& fractions, double period,
+Channel linear_translation(const Engine& engine, const std::vector<double>& fractions, double period,
                            double cycle) {
   Channel c;
   c.times = key_times(fractions, period, cycle);
-  for (float t : c.times) push3(c.values, engine_position(transform, t));
+  for (float t : c.times) push3(c.values, engine.position(t));
   return c;
 }
 
-Channel cubic_translation(const scene::Transform& transform, const scene::TimedTranslate& path, double cycle) {
+Channel cubic_translation(const Engine& engine, const scene::TimedTranslate& path, double cycle) {
   Channel c;
   c.interpolation = Interpolation::kCubicSpline;
   std::vector<double> fractions;
@@ -192,7 +220,7 @@ Channel cubic_translation(const scene::Transform& transform, const scene::TimedT
     const glm::dvec3 velocity =
         glm::dvec3(catmull_rom_loop(path.points, lap_fraction(t, path.period)).derivative) / path.period;
     push3(c.values, velocity);
-    push3(c.values, engine_position(transform, t));
+    push3(c.values, engine.position(t));
     push3(c.values, velocity);
   }
   return c;
@@ -202,6 +230,36 @@ double extent(const std::vector<glm::vec3>& points) {
   Bounds b;
   for (const glm::vec3& p : points) b.add(p);
   return b.empty ? 0.0 : static_cast<double>(glm::length(b.max - b.min));
+}
+
+double path_size(const scene::TimedTranslate& path) { return std::max(extent(path.points), 1e-9); }
+
+int initial_keys(const scene::TimedTranslate& path) {
+  return 8 * static_cast<int>(std::max<std::size_t>(path.points.size(), 1));
+}
+
+// One lap's fractions where straight lines between the engine's positions stay within half the
+// position tolerance of its curve (the other half is left for float rounding and the points
+// between the refinement's test points).
+std::vector<double> position_fractions(const Engine& engine, const scene::TimedTranslate& path,
+                                       const SamplingOptions& options) {
+  const double period = path.period;
+  const double tolerance = options.position_tolerance * path_size(path) / 2;
+  return adaptive_fractions(initial_keys(path), tolerance, [&](double a, double b, double s) {
+    const glm::dvec3 pa = engine.position(a * period), pb = engine.position(b * period);
+    return glm::length(glm::mix(pa, pb, s) - engine.position((a + s * (b - a)) * period));
+  });
+}
+
+// One lap's fractions where a slerp between the engine's frames stays within half the angle
+// tolerance of them.
+std::vector<double> rotation_fractions(const Engine& engine, const scene::TimedTranslate& path,
+                                       const SamplingOptions& options) {
+  const double period = path.period;
+  return adaptive_fractions(initial_keys(path), options.angle_tolerance_degrees / 2, [&](double a, double b, double s) {
+    const glm::dquat qa = engine.rotation(a * period), qb = engine.rotation(b * period);
+    return rotation_gap(qa, qb, s, engine.rotation((a + s * (b - a)) * period));
+  });
 }
 
 }  // namespace
@@ -220,44 +278,67 @@ glm::quat play_rotation(const Channel& channel, double t) {
   return glm::quat(rotation_in(channel, k, s));
 }
 
+std::vector<double> lap_fractions(const scene::Transform& transform, const SamplingOptions& options) {
+  if (std::holds_alternative<scene::TimedRotate>(transform.op)) {
+    const int n = spin_keys_per_lap(options.angle_tolerance_degrees);
+    std::vector<double> out;
+    for (int k = 0; k < n; ++k) out.push_back(static_cast<double>(k) / n);
+    return out;
+  }
+  const auto* path = std::get_if<scene::TimedTranslate>(&transform.op);
+  if (!path) return {};
+  const Engine engine(transform);
+  std::vector<double> out;
+  if (!options.cubic_translations) out = position_fractions(engine, *path, options);
+  if (path->align) out = merge_fractions(out, rotation_fractions(engine, *path, options));
+  return out;
+}
+
+std::vector<double> merge_fractions(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> all(a);
+  all.insert(all.end(), b.begin(), b.end());
+  std::sort(all.begin(), all.end());
+  std::vector<double> out;
+  for (double f : all)
+    if (out.empty() || f - out.back() > 1e-12) out.push_back(f);
+  return out;
+}
+
 std::vector<Channel> sample_transform(const scene::Transform& transform, const SamplingOptions& options) {
+  return sample_transform(transform, options, lap_fractions(transform, options));
+}
+
+std::vector<Channel> sample_transform(const scene::Transform& transform, const SamplingOptions& options,
+                                      const std::vector<double>& fractions) {
   std::vector<Channel> out;
   const double cycle = options.cycle;
+  const Engine engine(transform);
   if (const auto* spin = std::get_if<scene::TimedRotate>(&transform.op)) {
-    out.push_back(rotation_channel(transform, {0.0, 0.25, 0.5, 0.75}, spin->period, cycle));
+    out.push_back(rotation_channel(engine, fractions, spin->period, cycle));
+    out.back().error = measure(out.back(), engine, options.measure_points);
   } else if (const auto* path = std::get_if<scene::TimedTranslate>(&transform.op)) {
     const double period = path->period;
-    const double size = std::max(extent(path->points), 1e-9);
-    const double tolerance = options.position_tolerance * size;
-    Channel move = cubic_translation(transform, *path, cycle);
-    move.error = measure(move, transform, options.measure_points);
-    if (move.error > tolerance) {
-      // The engine's curve is not the cubic the keys assume: sample it instead.
-      const int initial = 8 * static_cast<int>(std::max<std::size_t>(path->points.size(), 1));
-      const auto fractions = adaptive_fractions(initial, tolerance / 2, [&](double a, double b, double s) {
-        const glm::dvec3 pa = engine_position(transform, a * period), pb = engine_position(transform, b * period);
-        return glm::length(glm::mix(pa, pb, s) - engine_position(transform, (a + s * (b - a)) * period));
-      });
-      move = linear_translation(transform, fractions, period, cycle);
-      move.error = measure(move, transform, options.measure_points);
+    const double size = path_size(*path);
+    Channel move;
+    if (options.cubic_translations) {
+      move = cubic_translation(engine, *path, cycle);
+      move.error = measure(move, engine, options.measure_points);
+    }
+    if (!options.cubic_translations || move.error > options.position_tolerance * size) {
+      // LINEAR keys (by default, or where the engine's curve is not the cubic the keys assume).
+      const std::vector<double> at =
+          options.cubic_translations ? merge_fractions(fractions, position_fractions(engine, *path, options)) : fractions;
+      move = linear_translation(engine, at, period, cycle);
+      move.error = measure(move, engine, options.measure_points);
     }
     move.size = size;
     out.push_back(std::move(move));
     if (path->align) {
-      const int initial = 8 * static_cast<int>(std::max<std::size_t>(path->points.size(), 1));
-      const double tol = options.angle_tolerance_degrees / 2;
-      const auto fractions = adaptive_fractions(initial, tol, [&](double a, double b, double s) {
-        const glm::dquat qa = engine_rotation(transform, a * period), qb = engine_rotation(transform, b * period);
-        return angle_degrees(slerp(qa, qb, s), engine_rotation(transform, (a + s * (b - a)) * period));
-      });
-      Channel turn = rotation_channel(transform, fractions, period, cycle);
-      turn.error = measure(turn, transform, options.measure_points);
+      Channel turn = rotation_channel(engine, fractions, period, cycle);
+      turn.error = measure(turn, engine, options.measure_points);
       out.push_back(std::move(turn));
     }
   }
-  for (Channel& c : out)
-    if (c.path == Path::kRotation && std::holds_alternative<scene::TimedRotate>(transform.op))
-      c.error = measure(c, transform, options.measure_points);
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -17,6 +18,7 @@ struct Fraction {
 };
 
 constexpr std::uint64_t kMaxDenominator = 10000;
+constexpr double kBlenderFps = 24.0;  // Blender's default frame rate, at which its importer keys
 
 std::optional<Fraction> as_fraction(double value) {
   for (std::uint64_t q = 1; q <= kMaxDenominator; ++q) {
@@ -91,6 +93,21 @@ Cycle common_cycle(const std::vector<double>& periods, double max_seconds) {
                " s (the longest period) and " + std::to_string(misfits) + " of " + std::to_string(periods.size()) +
                " motions jump back to their start at each repeat";
   return cycle;
+}
+
+LoopLength loop_laps(double period, double horizon, double drift_laps, int max_laps) {
+  LoopLength best{1, std::numeric_limits<double>::infinity()};
+  for (int n = 1; n <= std::max(max_laps, 1); ++n) {
+    const double length = n * period;
+    const double stored = static_cast<double>(static_cast<float>(length));
+    const double frames = static_cast<double>(static_cast<float>(stored * kBlenderFps)) / kBlenderFps;
+    // Each repeat is off by (stored - length); over the horizon, horizon / length repeats.
+    const double off = std::max(std::abs(stored - length), std::abs(frames - length));
+    const double drift = horizon / length * off / period;
+    if (drift < best.drift_laps) best = {n, drift};
+    if (drift <= drift_laps) return best;
+  }
+  return best;
 }
 
 }  // namespace cg::gltf_export

@@ -127,6 +127,9 @@ NodeTree add_group_nodes(gltf::Document& doc, const scene::Scene& scene,
     const scene::Group& group = scene.groups[g];
     const int parent = group.parent >= 0 ? last[static_cast<std::size_t>(group.parent)] : -1;
     last[g] = builder.chain(group, g, parent);
+    // The node whose world matrix is the group's (anim::Animator::group_world), for players and
+    // tests that compare the two.
+    doc.json["nodes"][static_cast<std::size_t>(last[g])]["extras"]["cg_group"] = g;
     std::vector<std::pair<int, const scene::Model*>> drawn;
     for (const scene::Model& model : group.models)
       if (const int mesh = mesh_for(model); mesh >= 0) drawn.emplace_back(mesh, &model);

@@ -24,7 +24,8 @@ struct NodeTree {
 // (T R S then a translate or a scale is still T R S; a rotation after a non-uniform scale is
 // not, and starts a new node), and one node per timed transform, holding its value at t = 0.
 // Models hang on the chain's last node (its mesh when the group draws one model, child nodes
-// when it draws several), as do the child groups. `mesh_for` gives a model's glTF mesh, or -1
+// when it draws several), as do the child groups. The chain's last node carries the group's
+// index as extras.cg_group. `mesh_for` gives a model's glTF mesh, or -1
 // for a model that is left out.
 NodeTree add_group_nodes(gltf::Document& doc, const scene::Scene& scene,
                          const std::function<int(const scene::Model&)>& mesh_for);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -132,58 +133,153 @@ Cycle choose_cycle(const std::vector<AnimatedNode>& animated, const ExportOption
   return c;
 }
 
+// The motions of one period, in document order; the periods in the order their first motion
+// comes.
+struct PeriodMotions {
+  double period = 0.0;
+  std::vector<const AnimatedNode*> motions;
+  std::vector<double> fractions;  // one lap's key fractions, the union of every motion's
+  int loop_laps = 1;              // the loops layout: laps in its loop
+};
+
+std::vector<PeriodMotions> by_period(const std::vector<AnimatedNode>& animated) {
+  std::vector<PeriodMotions> out;
+  std::map<double, std::size_t> index;
+  for (const AnimatedNode& a : animated) {
+    const double p = period_of(*a.transform);
+    auto [it, fresh] = index.emplace(p, out.size());
+    if (fresh) out.push_back({p, {}, {}, 1});
+    out[it->second].motions.push_back(&a);
+  }
+  return out;
+}
+
+// The keys one lap of a motion writes, keyed at `fractions` (cubic translations at their points).
+double keys_per_lap(const scene::Transform& t, const std::vector<double>& fractions) {
+  const auto* path = std::get_if<scene::TimedTranslate>(&t.op);
+  const double linear = static_cast<double>(fractions.size());
+  if (!path) return linear;
+  return std::max(linear, static_cast<double>(path->points.size())) + (path->align ? linear : 0.0);
+}
+
+// One glTF animation being written: its channels and samplers.
+struct AnimationJson {
+  Json channels = Json::array(), samplers = Json::array();
+};
+
+class AnimationWriter {
+ public:
+  AnimationWriter(gltf::Document& doc, ExportSummary& summary) : doc_(doc), summary_(summary) {}
+
+  void add(AnimationJson& anim, int node, const Channel& c) {
+    auto input = inputs_.find(c.times);  // channels with the same key times share them
+    if (input == inputs_.end())
+      input = inputs_.emplace(c.times, doc_.add_floats(c.times.data(), c.times.size(), 1, 0, true)).first;
+    const bool rotation = c.path == Channel::Path::kRotation;
+    const int components = rotation ? 4 : 3;
+    const int output =
+        doc_.add_floats(c.values.data(), c.values.size() / static_cast<std::size_t>(components), components, 0, false);
+    anim.samplers.push_back(
+        {{"input", input->second},
+         {"output", output},
+         {"interpolation", c.interpolation == Channel::Interpolation::kCubicSpline ? "CUBICSPLINE" : "LINEAR"}});
+    anim.channels.push_back({{"sampler", anim.samplers.size() - 1},
+                             {"target", {{"node", node}, {"path", rotation ? "rotation" : "translation"}}}});
+    summary_.keys += c.times.size();
+    ++summary_.channels;
+    if (rotation) {
+      summary_.worst_angle_error_degrees = std::max(summary_.worst_angle_error_degrees, c.error);
+    } else {
+      ++summary_.translation_channels;
+      summary_.worst_position_error = std::max(summary_.worst_position_error, c.error);
+      summary_.worst_relative_position_error =
+          std::max(summary_.worst_relative_position_error, c.size > 0 ? c.error / c.size : 0.0);
+    }
+  }
+
+  void finish(AnimationJson&& anim, const std::string& name) {
+    if (anim.channels.empty()) return;
+    doc_.push("animations", {{"name", name}, {"channels", std::move(anim.channels)}, {"samplers", std::move(anim.samplers)}});
+    ++summary_.animations;
+  }
+
+ private:
+  gltf::Document& doc_;
+  ExportSummary& summary_;
+  std::map<std::vector<float>, int> inputs_;
+};
+
+// A loop's length: whole laps of its period, so that, stored as a float, it drifts from the
+// engine by less than the keys' own bounds in kLoopHorizon seconds of play (export/cycle.hpp):
+// a spin by its angle tolerance (0.02 degrees: 5.6e-5 laps), a path by its position tolerance
+// over pi (a round path's circumference is pi times its size: 3.2e-5 laps). The drift grows on
+// linearly after that; a loop that a float holds exactly never drifts.
+constexpr double kLoopHorizon = 3600;  // an hour
+
+double drift_budget_laps(const PeriodMotions& p, const ExportOptions& options) {
+  double budget = options.angle_tolerance_degrees / 360.0;
+  for (const AnimatedNode* a : p.motions)
+    if (std::holds_alternative<scene::TimedTranslate>(a->transform->op))
+      budget = std::min(budget, options.position_tolerance / kPi);
+  return budget;
+}
+constexpr int kMaxLoopLaps = 1000;
+
+std::string loop_name(double period, int laps) {
+  char buf[96];
+  if (laps == 1) std::snprintf(buf, sizeof buf, "loop %g s", period);
+  else std::snprintf(buf, sizeof buf, "loop %g s (%d laps of %g s)", laps * period, laps, period);
+  return buf;
+}
+
 void add_animation(gltf::Document& doc, const scene::Scene& scene, const NodeTree& tree, const ExportOptions& options,
                    ExportSummary& summary) {
   if (tree.animated.empty()) return;
+  const bool loops = options.layout == AnimationLayout::kLoops;
   const Cycle cycle = choose_cycle(tree.animated, options);
   summary.cycle = cycle.seconds;
   summary.seamless = cycle.common;
   summary.cycle_note = cycle.note;
-  double estimate = 0.0;
-  for (const AnimatedNode& a : tree.animated) {
-    const auto* path = std::get_if<scene::TimedTranslate>(&a.transform->op);
-    const double per_lap = path ? static_cast<double>(path->points.size()) * (path->align ? 9.0 : 1.0) : 4.0;
-    estimate += per_lap * cycle.seconds / period_of(*a.transform);
-  }
-  if (estimate > kMaxKeys)
-    throw UserError(SourcePos{scene.file, 0}, "the animation over its cycle of " + std::to_string(cycle.seconds) + " s would need about " +
-                    std::to_string(static_cast<long long>(estimate)) +
-                    " keys; give a shorter cycle with --export-cycle SECONDS");
+  // A player can tell the common cycle (a scrubber's length) where there is one.
+  if (cycle.common) doc.json["scenes"][0]["extras"]["cg_common_cycle"] = gltf::number(cycle.seconds);
 
   SamplingOptions sampling;
-  sampling.cycle = cycle.seconds;
   sampling.position_tolerance = options.position_tolerance;
   sampling.angle_tolerance_degrees = options.angle_tolerance_degrees;
-  Json channels = Json::array(), samplers = Json::array();
-  std::map<std::vector<float>, int> inputs;  // channels with the same key times share them
-  for (const AnimatedNode& a : tree.animated) {
-    for (const Channel& c : sample_transform(*a.transform, sampling)) {
-      auto input = inputs.find(c.times);
-      if (input == inputs.end())
-        input = inputs.emplace(c.times, doc.add_floats(c.times.data(), c.times.size(), 1, 0, true)).first;
-      const bool rotation = c.path == Channel::Path::kRotation;
-      const int components = rotation ? 4 : 3;
-      const int output = doc.add_floats(c.values.data(), c.values.size() / static_cast<std::size_t>(components),
-                                        components, 0, false);
-      samplers.push_back({{"input", input->second},
-                          {"output", output},
-                          {"interpolation",
-                           c.interpolation == Channel::Interpolation::kCubicSpline ? "CUBICSPLINE" : "LINEAR"}});
-      channels.push_back({{"sampler", samplers.size() - 1},
-                          {"target", {{"node", a.node}, {"path", rotation ? "rotation" : "translation"}}}});
-      summary.keys += c.times.size();
-      if (rotation) {
-        summary.worst_angle_error_degrees = std::max(summary.worst_angle_error_degrees, c.error);
-      } else {
-        ++summary.translation_channels;
-        summary.worst_position_error = std::max(summary.worst_position_error, c.error);
-        summary.worst_relative_position_error =
-            std::max(summary.worst_relative_position_error, c.size > 0 ? c.error / c.size : 0.0);
-      }
+  sampling.cubic_translations = options.cubic_translations;
+  std::vector<PeriodMotions> periods = by_period(tree.animated);
+  double estimate = 0.0;
+  summary.shortest_period = periods.front().period;
+  for (PeriodMotions& p : periods) {
+    for (const AnimatedNode* a : p.motions) p.fractions = merge_fractions(p.fractions, lap_fractions(*a->transform, sampling));
+    if (loops) {
+      const LoopLength length = loop_laps(p.period, kLoopHorizon, drift_budget_laps(p, options), kMaxLoopLaps);
+      p.loop_laps = length.laps;
+      summary.loop_drift_laps = std::max(summary.loop_drift_laps, length.drift_laps);
     }
+    const double laps = loops ? p.loop_laps : cycle.seconds / p.period;
+    for (const AnimatedNode* a : p.motions) estimate += laps * keys_per_lap(*a->transform, p.fractions);
+    summary.shortest_period = std::min(summary.shortest_period, p.period);
+    summary.longest_period = std::max(summary.longest_period, p.period);
   }
-  summary.channels = channels.size();
-  doc.push("animations", {{"name", "scene"}, {"channels", std::move(channels)}, {"samplers", std::move(samplers)}});
+  if (estimate > kMaxKeys)
+    throw UserError(SourcePos{scene.file, 0}, "the animation over its cycle of " + std::to_string(cycle.seconds) +
+                                                  " s would need about " +
+                                                  std::to_string(static_cast<long long>(estimate)) +
+                                                  " keys; give a shorter cycle with --export-cycle SECONDS, or "
+                                                  "write one loop a period with --export-animation loops");
+
+  AnimationWriter writer(doc, summary);
+  AnimationJson whole;
+  for (const PeriodMotions& p : periods) {
+    sampling.cycle = loops ? p.loop_laps * p.period : cycle.seconds;
+    AnimationJson one;
+    for (const AnimatedNode* a : p.motions)
+      for (const Channel& c : sample_transform(*a->transform, sampling, p.fractions))
+        writer.add(loops ? one : whole, a->node, c);
+    if (loops) writer.finish(std::move(one), loop_name(p.period, p.loop_laps));
+  }
+  if (!loops) writer.finish(std::move(whole), "scene");
 }
 
 }  // namespace

@@ -8,8 +8,12 @@
 //    file is drawn with; materials as in cg/gltf.hpp (unlit when the scene has no lights, as the
 //    engine draws it); textures embedded, with the engine's sampler settings;
 //  - the scene's camera as a perspective camera node; lights as KHR_lights_punctual nodes;
-//  - every timed transform as channels of one animation over the common cycle (export/cycle.hpp,
-//    export/channels.hpp).
+//  - every timed transform as animation channels (export/channels.hpp), in one of two layouts:
+//    kCycle, one animation over the common cycle (export/cycle.hpp), what single-animation players
+//    (Blender, assimp) play; kLoops, one animation per distinct period, one period long, that a
+//    player loops on its own: exact at any time, and far smaller when the periods are many. (A
+//    loop spans as many laps of its period as keep its float length from drifting: cycle.hpp.)
+//    Either way, motions of one period are keyed at the same times and share one time accessor.
 #include <string>
 #include <vector>
 
@@ -18,8 +22,12 @@
 
 namespace cg::gltf_export {
 
+enum class AnimationLayout { kCycle, kLoops };
+
 struct ExportOptions {
-  double cycle = 0.0;              // seconds; 0: the scene's common cycle (export/cycle.hpp)
+  AnimationLayout layout = AnimationLayout::kCycle;
+  bool cubic_translations = false;  // CUBICSPLINE path keys (export/channels.hpp), on request
+  double cycle = 0.0;              // kCycle: seconds; 0: the scene's common cycle (export/cycle.hpp)
   double max_common_cycle = 3600;  // the longest common cycle taken as "reasonable"
   double position_tolerance = 1e-4;
   double angle_tolerance_degrees = 0.02;
@@ -28,8 +36,10 @@ struct ExportOptions {
 
 struct ExportSummary {
   std::size_t nodes = 0, meshes = 0, materials = 0, textures = 0, lights = 0;
-  std::size_t channels = 0, keys = 0;
-  double cycle = 0.0;
+  std::size_t animations = 0, channels = 0, keys = 0;
+  double shortest_period = 0.0, longest_period = 0.0;
+  double cycle = 0.0;             // the common cycle (or, when there is none, the longest period)
+  double loop_drift_laps = 0.0;   // kLoops: the most any loop drifts from the engine in an hour, in laps
   bool seamless = true;           // every motion's period divides the cycle
   std::string cycle_note;         // why not, when not
   double worst_position_error = 0.0;   // in the units of the node it moves

@@ -11,6 +11,7 @@
 
 #include "cg/error.hpp"
 #include "cg/image.hpp"
+#include "cg/png_write.hpp"
 
 namespace {
 
@@ -65,7 +66,7 @@ void write(const std::string& path, int w, int h, const std::function<Rgb(double
       p[2] = static_cast<std::uint8_t>(std::clamp(c.b, 0.0, 1.0) * 255);
       p[3] = 255;
     }
-  cg::write_png(path, image);
+  cg::write_png(path, image, cg::PngEffort::kSmall);  // written once, embedded by every export
   std::printf("wrote %s (%dx%d)\n", path.c_str(), w, h);
 }
 

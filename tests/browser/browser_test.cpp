@@ -171,8 +171,9 @@ class Browser : public ::testing::Test {
       }
     }
     for (const Case& c : cases_) {
-      run_ok({CG_ENGINE_EXE, c.scene, "--export", dir + "/" + c.name + ".glb", "--headless", "--output",
-              engine_png(c.name, c.t), "--time", number(c.t), "--size", size()},
+      // As scripts/serve-web.sh exports for the page: one animation a period, all played together.
+      run_ok({CG_ENGINE_EXE, c.scene, "--export", dir + "/" + c.name + ".glb", "--export-animation", "loops",
+              "--headless", "--output", engine_png(c.name, c.t), "--time", number(c.t), "--size", size()},
              c.cwd);
       if (::testing::Test::HasFatalFailure()) return;
     }

@@ -45,7 +45,7 @@ TEST_F(ExportCli, glb_without_a_display_says_what_it_wrote) {
   EXPECT_EQ(r.err, "");
   EXPECT_NE(r.out.find("wrote out.glb ("), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1 mesh, 1 material, 0 textures, 0 lights, 1 camera"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("animation: 1 channel, 5 keys, repeating every 4 s (the common cycle: seamless)"),
+  EXPECT_NE(r.out.find("animation: 1 animation repeating every 4 s (the common cycle: seamless); 1 channel, 17 keys"),
             std::string::npos)
       << r.out;
   const std::string bytes = cg::read_file(dir_ + "/out.glb");
@@ -66,6 +66,30 @@ TEST_F(ExportCli, export_cycle_sets_the_animations_length) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("repeating every 6 s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1 of 1 motions jump back to their start at each repeat"), std::string::npos) << r.out;
+}
+
+TEST_F(ExportCli, export_animation_loops_writes_one_loop_a_period) {
+  const auto r = engine({"scene.xml", "--export", "out.glb", "--export-animation", "loops"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("animation: 1 loop, one a period (4 s to 4 s), each looped by the player, together "
+                       "repeating every 4 s; drift from the engine at most 0 laps an hour; 1 channel, 17 keys"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST_F(ExportCli, export_layout_and_interpolation_refuse_what_they_do_not_know) {
+  auto r = engine({"scene.xml", "--export", "out.glb", "--export-animation", "loop"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--export-animation needs cycle or loops, got \"loop\""), std::string::npos) << r.err;
+  r = engine({"scene.xml", "--export", "out.glb", "--export-interpolation", "step"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--export-interpolation needs linear or cubic, got \"step\""), std::string::npos) << r.err;
+  r = engine({"scene.xml", "--export", "out.glb", "--export-animation", "loops", "--export-cycle", "8"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--export-cycle is for --export-animation cycle"), std::string::npos) << r.err;
+  r = engine({"scene.xml", "--export-interpolation", "cubic"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir_ + "/out.glb"));
 }
 
 TEST_F(ExportCli, export_with_headless_also_renders) {

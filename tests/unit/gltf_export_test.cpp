@@ -69,23 +69,74 @@ ge::SamplingOptions over(double cycle) {
   return o;
 }
 
-TEST(ExportChannels, timed_rotate_keys_every_quarter_lap_reproduce_the_engine_between_keys) {
+TEST(ExportChannels, timed_rotate_keys_every_16th_of_a_lap_reproduce_the_engine_between_keys) {
   const auto t = timed_rotate(3, {1, 2, 0.5f});
   const auto channels = ge::sample_transform(t, over(30));
   ASSERT_EQ(channels.size(), 1u);
   const ge::Channel& c = channels[0];
   EXPECT_EQ(c.path, ge::Channel::Path::kRotation);
-  EXPECT_EQ(c.times.size(), 41u);  // 10 laps of 4 keys, and the last at 30 s
+  EXPECT_EQ(c.times.size(), 161u);  // 10 laps of 16 keys, and the last at 30 s
   EXPECT_FLOAT_EQ(c.times.back(), 30.0f);
   double worst = 0;
   for (int i = 0; i <= 3000; ++i) worst = std::max(worst, angle_between(ge::play_rotation(c, i * 0.01), engine_rotation(t, i * 0.01)));
   EXPECT_LT(worst, 1e-3);
-  EXPECT_LT(c.error, 1e-3);
+  // The error reported is the larger of slerp's (exact) and a lerp of the components' (Blender's).
+  EXPECT_GT(c.error, 1e-3);
+  EXPECT_LE(c.error, 0.02);
 }
 
-TEST(ExportChannels, catmull_rom_translate_is_an_exact_cubic_spline) {
+// The largest distance between a translation channel and the engine's path, at `samples` times
+// spread over [0, span].
+double worst_position(const ge::Channel& c, const cg::scene::Transform& t, double span, int samples) {
+  double worst = 0;
+  for (int i = 0; i <= samples; ++i) {
+    const double time = i * span / samples;
+    worst = std::max(worst, static_cast<double>(glm::length(ge::play_translation(c, time) -
+                                                            glm::vec3(cg::anim::transform_matrix(t, time)[3]))));
+  }
+  return worst;
+}
+
+TEST(ExportChannels, catmull_rom_translate_is_linear_keys_within_the_bound_of_the_paths_size) {
   const auto t = path(10, false);
-  const auto channels = ge::sample_transform(t, over(10));
+  const auto channels = ge::sample_transform(t, over(20));
+  ASSERT_EQ(channels.size(), 1u);
+  const ge::Channel& c = channels[0];
+  EXPECT_EQ(c.interpolation, ge::Channel::Interpolation::kLinear);
+  const double size = std::sqrt(8.0 * 8.0 + 10.0 * 10.0 + 8.0 * 8.0);  // the points' bounding box
+  EXPECT_NEAR(c.size, size, 1e-5);
+  EXPECT_LE(c.error, 1e-4 * size);
+  EXPECT_LE(worst_position(c, t, 20, 20011), 1e-4 * size);
+  EXPECT_GT(c.times.size(), 64u);  // more than a key per initial span: the curve needs them
+  EXPECT_LT(c.times.size(), 2 * 2048u);
+}
+
+TEST(ExportChannels, a_key_off_by_a_tenth_of_the_bound_is_measured) {
+  const auto t = path(10, false);
+  ge::Channel c = ge::sample_transform(t, over(10))[0];
+  c.values[3 * 5] += 2e-3f;  // key 5's x, about 1.4e-4 of the path's size
+  EXPECT_GT(worst_position(c, t, 10, 20011), 1.5e-3);
+}
+
+TEST(ExportChannels, motions_of_one_period_are_keyed_at_the_union_of_their_fractions) {
+  const auto spin = timed_rotate(10, {0, 1, 0});
+  const auto move = path(10, true);
+  const auto o = over(10);
+  const auto fractions = ge::merge_fractions(ge::lap_fractions(spin, o), ge::lap_fractions(move, o));
+  const auto a = ge::sample_transform(spin, o, fractions);
+  const auto b = ge::sample_transform(move, o, fractions);
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(a[0].times, b[0].times);
+  EXPECT_EQ(b[0].times, b[1].times);
+  EXPECT_EQ(a[0].times.size(), fractions.size() + 1);  // and the end of the lap
+  EXPECT_LT(a[0].error, 1e-3);
+}
+
+TEST(ExportChannels, catmull_rom_translate_on_request_is_an_exact_cubic_spline) {
+  const auto t = path(10, false);
+  ge::SamplingOptions o = over(10);
+  o.cubic_translations = true;
+  const auto channels = ge::sample_transform(t, o);
   ASSERT_EQ(channels.size(), 1u);
   const ge::Channel& c = channels[0];
   EXPECT_EQ(c.interpolation, ge::Channel::Interpolation::kCubicSpline);

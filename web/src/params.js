@@ -57,6 +57,16 @@ export function cycleTime(t, duration) {
   return r < 0 ? r + duration : r;
 }
 
+// The scrubber's length for animations of `lengths` seconds that play together, each looping on
+// its own: the common cycle the export names (the scene's extras.cg_common_cycle: after it every
+// loop is back at its start), else the longest animation; 0 when there is none.
+export function scrubberLength(lengths, commonCycle) {
+  if (lengths.length === 0) return 0;
+  const common = Number(commonCycle);
+  if (Number.isFinite(common) && common > 0) return common;
+  return Math.max(0, ...lengths);
+}
+
 // "12.34 s" / "1:02:03.4" style text for the clock.
 export function formatSeconds(t) {
   if (!Number.isFinite(t)) return '–';

@@ -14,7 +14,7 @@ import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 import { EngineLook, hasFixedFunction } from './engine_look.js';
-import { cycleTime } from './params.js';
+import { cycleTime, scrubberLength } from './params.js';
 
 export class Viewer {
   constructor(canvas) {
@@ -27,7 +27,7 @@ export class Viewer {
     this.controls = null;
     this.content = null;      // the loaded glTF's scene
     this.mixer = null;
-    this.duration = 0;        // the animation's length in seconds (0: no animation)
+    this.duration = 0;        // the scrubber's length in seconds (0: no animation)
     this.time = 0;
     this.speed = 1;
     this.playing = true;
@@ -85,11 +85,10 @@ export class Viewer {
     this.content = gltf.scene;
     this.scene.add(this.content);
     this.mixer = new THREE.AnimationMixer(this.content);
-    this.duration = 0;
-    for (const clip of gltf.animations) {
-      this.mixer.clipAction(clip).play();
-      this.duration = Math.max(this.duration, clip.duration);
-    }
+    // Every animation plays at once, each looping at its own length (LoopRepeat on one absolute
+    // clock: the loops layout stays exact at any time); the scrubber spans the common cycle.
+    for (const clip of gltf.animations) this.mixer.clipAction(clip).play();
+    this.duration = scrubberLength(gltf.animations.map((c) => c.duration), gltf.scene.userData.cg_common_cycle);
     this.engineLook = hasFixedFunction(this.content) ? new EngineLook(this.content) : null;
     for (const w of this.engineLook ? this.engineLook.warnings : []) console.warn(`${this.name}: ${w}`);
     this.setLook(this.preferredLook);

@@ -1,7 +1,7 @@
 // node --test: the page's URL parameters (src/params.js).
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { parseParams, cycleTime, formatSeconds } from '../src/params.js';
+import { parseParams, cycleTime, formatSeconds, scrubberLength } from '../src/params.js';
 
 test('src and t: the file and the frame to stop at', () => {
   const p = parseParams('?src=scenes/solar.glb&t=2.5');
@@ -64,4 +64,12 @@ test('formatSeconds', () => {
   assert.equal(formatSeconds(3296), '54:56.0');
   assert.equal(formatSeconds(3723.4), '1:02:03.4');
   assert.equal(formatSeconds(-1), '-1.00 s');
+});
+
+test('the scrubber spans the common cycle when the file names one, else the longest loop', () => {
+  assert.equal(scrubberLength([3, 10], 30), 30);  // test_3_1 in loops: lcm(3, 10)
+  assert.equal(scrubberLength([30], 30), 30);     // the same in one animation over the cycle
+  assert.equal(scrubberLength([0.4375, 3296, 120.5], undefined), 3296);  // no common cycle
+  assert.equal(scrubberLength([4, 5], 'x'), 5);
+  assert.equal(scrubberLength([], 30), 0);        // nothing animated
 });
