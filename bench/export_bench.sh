@@ -6,8 +6,9 @@
 #   old   - with OLD_ENGINE=PATH, another build's engine on the same scene (its default layout),
 #           first, so that every ratio is to it: e.g. the commit before a change, built in its own
 #           worktree and build folder (git worktree add /tmp/old COMMIT; build it there).
-# Prints in_turn's table (median wall, user and system times, each command's ratio to the first:
-# the median of the rounds' ratios, with min-max) and each export's file size.
+# Prints what each export wrote (one untimed run each, first), then in_turn's table (median wall,
+# user and system times, each command's ratio to the first: the median of the rounds' ratios,
+# with min-max).
 # Usage: [OLD_ENGINE=PATH] bench/export_bench.sh [build-folder] [rounds]   (defaults: build, 5)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -28,8 +29,8 @@ if [ -n "${OLD_ENGINE:-}" ]; then
   removes+=(--remove "$work/old.glb")
 fi
 commands+=("cycle=$engine $scene --export $work/cycle.glb" "loops=$engine $scene --export $work/loops.glb --export-animation loops")
-"$build/bench/in_turn" --rounds "$rounds" "${removes[@]}" "${commands[@]}"
-echo
-for f in "$work"/*.glb; do
-  [ -e "$f" ] && echo "$(basename "$f"): $(stat -c %s "$f") bytes"
+for c in "${commands[@]}"; do
+  echo "${c%%=*}: $(${c#*=} | head -1)"  # the export's first line: what it wrote, and its size
 done
+echo
+"$build/bench/in_turn" --rounds "$rounds" "${removes[@]}" "${commands[@]}"

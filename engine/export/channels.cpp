@@ -63,7 +63,7 @@ double rotation_gap(const glm::dquat& a, const glm::dquat& b, double s, const gl
 
 // Keys a lap of a timed rotate: quarter laps, or as many more (a multiple of 4) as keep a
 // normalised lerp between neighbours within `tolerance` degrees of the turn (a slerp is exact at
-// any spacing; 16 keys a lap keep the lerp within 0.014 degrees).
+// any spacing; 16 keys a lap keep the lerp within 0.014 degrees, 20 within 0.0072).
 int spin_keys_per_lap(double tolerance) {
   for (int n = 4;; n += 4) {
     const double step = 2.0 * 3.14159265358979323846 / n;
@@ -79,7 +79,9 @@ int spin_keys_per_lap(double tolerance) {
 
 // The key times of [0, cycle] for one lap's fractions `fractions` (sorted, in [0, 1)), repeated lap
 // after lap, the last key at `cycle`; each time is rounded to float, as the file stores it.
-std::vector<float> key_times(const std::vector<double>& fractions, double period, double cycle) {
+// `exact`, when given, gets each key's time before that rounding.
+std::vector<float> key_times(const std::vector<double>& fractions, double period, double cycle,
+                             std::vector<double>* exact = nullptr) {
   std::vector<float> times;
   for (std::size_t lap = 0;; ++lap) {
     bool done = false;
@@ -90,12 +92,18 @@ std::vector<float> key_times(const std::vector<double>& fractions, double period
         break;
       }
       const float tf = static_cast<float>(t);
-      if (times.empty() || tf > times.back()) times.push_back(tf);
+      if (times.empty() || tf > times.back()) {
+        times.push_back(tf);
+        if (exact) exact->push_back(t);
+      }
     }
     if (done) break;
   }
   const float end = static_cast<float>(cycle);
-  if (times.empty() || end > times.back()) times.push_back(end);
+  if (times.empty() || end > times.back()) {
+    times.push_back(end);
+    if (exact) exact->push_back(cycle);
+  }
   return times;
 }
 
@@ -187,14 +195,21 @@ double measure(const Channel& c, const Engine& engine, int points) {
   return worst;
 }
 
+// Rotation keys at `fractions` of each lap. Each key holds the engine's rotation at its time as
+// stored, a float; a timed rotate's instead at its exact time where the float is within
+// `spin_slack` degrees of that turn: every lap's keys, and those of the spins of one axis, are
+// then the same values, which the file stores once (the loops layout: 0.0175 s spin keys at a
+// float's step of 1e-8 s are 2e-4 degrees apart).
 Channel rotation_channel(const Engine& engine, const std::vector<double>& fractions, double period,
-                         double cycle) {
+                         double cycle, double spin_slack = -1.0) {
   Channel c;
   c.path = Path::kRotation;
-  c.times = key_times(fractions, period, cycle);
+  std::vector<double> exact;
+  c.times = key_times(fractions, period, cycle, &exact);
   glm::dquat previous;
   for (std::size_t k = 0; k < c.times.size(); ++k) {
-    const glm::dquat q = engine.rotation(c.times[k]);
+    const double off_degrees = 360.0 * std::abs(static_cast<double>(c.times[k]) - exact[k]) / period;
+    const glm::dquat q = engine.rotation(off_degrees <= spin_slack ? exact[k] : c.times[k]);
     push_quat(c.values, q, k ? &previous : nullptr);
     previous = value4(c, k);
   }
@@ -280,7 +295,9 @@ glm::quat play_rotation(const Channel& channel, double t) {
 
 std::vector<double> lap_fractions(const scene::Transform& transform, const SamplingOptions& options) {
   if (std::holds_alternative<scene::TimedRotate>(transform.op)) {
-    const int n = spin_keys_per_lap(options.angle_tolerance_degrees);
+    // Half the tolerance, as the adaptive keys: a child at distance r from the axis is then
+    // within the angle (in radians) times r, under 10^-4 of its circle's size.
+    const int n = spin_keys_per_lap(options.angle_tolerance_degrees / 2);
     std::vector<double> out;
     for (int k = 0; k < n; ++k) out.push_back(static_cast<double>(k) / n);
     return out;
@@ -314,7 +331,7 @@ std::vector<Channel> sample_transform(const scene::Transform& transform, const S
   const double cycle = options.cycle;
   const Engine engine(transform);
   if (const auto* spin = std::get_if<scene::TimedRotate>(&transform.op)) {
-    out.push_back(rotation_channel(engine, fractions, spin->period, cycle));
+    out.push_back(rotation_channel(engine, fractions, spin->period, cycle, options.angle_tolerance_degrees / 10));
     out.back().error = measure(out.back(), engine, options.measure_points);
   } else if (const auto* path = std::get_if<scene::TimedTranslate>(&transform.op)) {
     const double period = path->period;

@@ -2,10 +2,10 @@
 // Animation channels for the timed transforms of a scene, sampled through anim::TransformAt
 // (the engine's own evaluation), so that a glTF player shows at time t what the engine shows at t
 // (docs/formats.md, "Animation"):
-//  - a timed rotate: rotation keys every 16th of a lap, LINEAR. A player's slerp between two
+//  - a timed rotate: rotation keys every 20th of a lap, LINEAR. A player's slerp between two
 //    keys of one fixed axis turns at constant speed, as the engine does, so any keys are exact;
 //    Blender's importer lerps the quaternion's components instead (then normalises), which is
-//    0.9 degrees off between quarter-lap keys and 0.014 between these.
+//    0.9 degrees off between quarter-lap keys and 0.0072 (under half the tolerance) between these.
 //  - a Catmull-Rom translate: translation keys, LINEAR, placed adaptively over one lap until the
 //    straight line between neighbours stays within the position tolerance of the engine's curve
 //    (every player reads LINEAR alike). On request (cubic_translations), CUBICSPLINE keys at
@@ -55,7 +55,7 @@ struct SamplingOptions {
 };
 
 // The fractions of a lap (sorted, in [0, 1), the first 0) at which the LINEAR channels of one
-// timed transform need keys to stay within tolerance: a timed rotate's 16ths of a lap; a path's
+// timed transform need keys to stay within tolerance: a timed rotate's 20ths of a lap; a path's
 // adaptively placed keys for its position (unless cubic) and, when aligned, its rotation.
 std::vector<double> lap_fractions(const scene::Transform& transform, const SamplingOptions& options);
 

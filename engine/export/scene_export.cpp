@@ -167,21 +167,23 @@ struct AnimationJson {
   Json channels = Json::array(), samplers = Json::array();
 };
 
+// Writes the channels of every animation. All key times go into one bufferView and all key
+// values into another, each accessor at its own offset (write_views, once at the end): a file of
+// hundreds of loops would otherwise spend more bytes on bufferView entries than on some keys.
 class AnimationWriter {
  public:
   AnimationWriter(gltf::Document& doc, ExportSummary& summary) : doc_(doc), summary_(summary) {}
 
   void add(AnimationJson& anim, int node, const Channel& c) {
     auto input = inputs_.find(c.times);  // channels with the same key times share them
-    if (input == inputs_.end())
-      input = inputs_.emplace(c.times, doc_.add_floats(c.times.data(), c.times.size(), 1, 0, true)).first;
+    if (input == inputs_.end()) input = inputs_.emplace(c.times, accessor(c.times, 1, true)).first;
     const bool rotation = c.path == Channel::Path::kRotation;
     const int components = rotation ? 4 : 3;
-    const int output =
-        doc_.add_floats(c.values.data(), c.values.size() / static_cast<std::size_t>(components), components, 0, false);
+    auto output = outputs_.find(c.values);  // and the same values (spins of one axis and laps)
+    if (output == outputs_.end()) output = outputs_.emplace(c.values, accessor(c.values, components, false)).first;
     anim.samplers.push_back(
         {{"input", input->second},
-         {"output", output},
+         {"output", output->second},
          {"interpolation", c.interpolation == Channel::Interpolation::kCubicSpline ? "CUBICSPLINE" : "LINEAR"}});
     anim.channels.push_back({{"sampler", anim.samplers.size() - 1},
                              {"target", {{"node", node}, {"path", rotation ? "rotation" : "translation"}}}});
@@ -203,10 +205,45 @@ class AnimationWriter {
     ++summary_.animations;
   }
 
+  // The two bufferViews, and every accessor pointed at its own.
+  void write_views() {
+    if (pending_.empty()) return;
+    const int times = doc_.add_view(times_.data(), times_.size() * sizeof(float), 0);
+    const int values = doc_.add_view(values_.data(), values_.size() * sizeof(float), 0);
+    for (const auto& [index, is_time] : pending_)
+      doc_.json["accessors"][static_cast<std::size_t>(index)]["bufferView"] = is_time ? times : values;
+  }
+
  private:
+  static constexpr int kFloat = 5126;
+
+  // A FLOAT accessor of `data` (`components` a key: 1 for times, with their bounds, which glTF
+  // requires of an animation's input), its bufferView filled in by write_views.
+  int accessor(const std::vector<float>& data, int components, bool is_time) {
+    std::vector<float>& into = is_time ? times_ : values_;
+    const std::size_t offset = into.size() * sizeof(float);
+    into.insert(into.end(), data.begin(), data.end());
+    static const char* const kTypes[] = {"", "SCALAR", "VEC2", "VEC3", "VEC4"};
+    Json a = {{"bufferView", 0},
+              {"byteOffset", offset},
+              {"componentType", kFloat},
+              {"count", data.size() / static_cast<std::size_t>(components)},
+              {"type", kTypes[components]}};
+    if (is_time && !data.empty()) {
+      const auto [lo, hi] = std::minmax_element(data.begin(), data.end());
+      a["min"] = Json::array({gltf::exact(*lo)});
+      a["max"] = Json::array({gltf::exact(*hi)});
+    }
+    const int index = doc_.push("accessors", std::move(a));
+    pending_.emplace_back(index, is_time);
+    return index;
+  }
+
   gltf::Document& doc_;
   ExportSummary& summary_;
-  std::map<std::vector<float>, int> inputs_;
+  std::map<std::vector<float>, int> inputs_, outputs_;
+  std::vector<float> times_, values_;
+  std::vector<std::pair<int, bool>> pending_;  // accessor, and whether it holds times
 };
 
 // A loop's length: whole laps of its period, so that, stored as a float, it drifts from the
@@ -215,6 +252,7 @@ class AnimationWriter {
 // over pi (a round path's circumference is pi times its size: 3.2e-5 laps). The drift grows on
 // linearly after that; a loop that a float holds exactly never drifts.
 constexpr double kLoopHorizon = 3600;  // an hour
+constexpr int kMaxLoopLaps = 1000;
 
 double drift_budget_laps(const PeriodMotions& p, const ExportOptions& options) {
   double budget = options.angle_tolerance_degrees / 360.0;
@@ -223,7 +261,6 @@ double drift_budget_laps(const PeriodMotions& p, const ExportOptions& options) {
       budget = std::min(budget, options.position_tolerance / kPi);
   return budget;
 }
-constexpr int kMaxLoopLaps = 1000;
 
 std::string loop_name(double period, int laps) {
   char buf[96];
@@ -280,6 +317,7 @@ void add_animation(gltf::Document& doc, const scene::Scene& scene, const NodeTre
     if (loops) writer.finish(std::move(one), loop_name(p.period, p.loop_laps));
   }
   if (!loops) writer.finish(std::move(whole), "scene");
+  writer.write_views();
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ TEST_F(ExportCli, glb_without_a_display_says_what_it_wrote) {
   EXPECT_EQ(r.err, "");
   EXPECT_NE(r.out.find("wrote out.glb ("), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1 mesh, 1 material, 0 textures, 0 lights, 1 camera"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("animation: 1 animation repeating every 4 s (the common cycle: seamless); 1 channel, 17 keys"),
+  EXPECT_NE(r.out.find("animation: 1 animation repeating every 4 s (the common cycle: seamless); 1 channel, 21 keys"),
             std::string::npos)
       << r.out;
   const std::string bytes = cg::read_file(dir_ + "/out.glb");
@@ -72,7 +72,7 @@ TEST_F(ExportCli, export_animation_loops_writes_one_loop_a_period) {
   const auto r = engine({"scene.xml", "--export", "out.glb", "--export-animation", "loops"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("animation: 1 loop, one a period (4 s to 4 s), each looped by the player, together "
-                       "repeating every 4 s; drift from the engine at most 0 laps an hour; 1 channel, 17 keys"),
+                       "repeating every 4 s; drift from the engine at most 0 laps an hour; 1 channel, 21 keys"),
             std::string::npos)
       << r.out;
 }

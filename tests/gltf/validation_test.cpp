@@ -1,7 +1,8 @@
 // Every glTF file the toolchain writes passes the Khronos glTF-Validator with no error and no
 // warning (infos and hints, such as "this TEXCOORD_0 is unused" for an untextured model, are
 // allowed): each primitive and the teapot from the generator, every golden scene, every staff
-// scene and the solar system demo from `engine --export`, as .glb and as .gltf.
+// scene and the solar system demo from `engine --export`, as .glb and as .gltf, in both animation
+// layouts (the staff's scenes with cubic paths too).
 // The validator is the pinned npm package installed by the gltf_validator_install fixture; the
 // tests skip, saying so, only where node is not installed at all.
 #include <cstdlib>
@@ -118,8 +119,15 @@ TEST_F(Validator, every_staff_scene_exported) {
       if (e.path().extension() != ".xml") continue;
       files.push_back(e.path().stem().string() + (files.size() % 2 ? ".gltf" : ".glb"));
       run_ok({CG_ENGINE_EXE, e.path().string(), "--export", files.back()}, dir);
+      // Each in the other layout and with cubic paths too.
+      const std::string stem = e.path().stem().string();
+      run_ok({CG_ENGINE_EXE, e.path().string(), "--export", stem + "_loops.glb", "--export-animation", "loops"}, dir);
+      run_ok({CG_ENGINE_EXE, e.path().string(), "--export", stem + "_cubic.glb", "--export-interpolation", "cubic"},
+             dir);
+      files.push_back(stem + "_loops.glb");
+      files.push_back(stem + "_cubic.glb");
     }
-  EXPECT_GE(files.size(), 17u);
+  EXPECT_GE(files.size(), 3 * 17u);
   expect_valid(dir, files);
 }
 
@@ -127,9 +135,10 @@ TEST_F(Validator, the_solar_system_demo_exported) {
   // The demo's models and textures are made by the build into <build>/examples.
   const std::string models = cg::test::binary_dir() + "/examples";
   const std::string dir = cg::test::scratch_dir("gltf_demo");
-  const std::string out = dir + "/solar.glb";
-  run_ok({CG_ENGINE_EXE, cg::test::source_dir() + "/examples/solar.xml", "--export", out}, models);
-  expect_valid(dir, {"solar.glb"});
+  const std::string scene = cg::test::source_dir() + "/examples/solar.xml";
+  run_ok({CG_ENGINE_EXE, scene, "--export", dir + "/solar.glb"}, models);
+  run_ok({CG_ENGINE_EXE, scene, "--export", dir + "/solar_loops.glb", "--export-animation", "loops"}, models);
+  expect_valid(dir, {"solar.glb", "solar_loops.glb"});
 }
 
 }  // namespace

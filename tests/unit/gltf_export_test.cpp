@@ -51,6 +51,20 @@ TEST(ExportCycle, past_the_limit_is_the_longest_period_and_says_which_motions_ju
   EXPECT_NE(c.note.find("4 of 5 motions jump"), std::string::npos) << c.note;
 }
 
+TEST(ExportCycle, a_loop_spans_as_many_laps_as_keep_its_float_length_from_drifting) {
+  const double hour = 3600, budget = 0.02 / 360;  // a spin's: its angle tolerance, in turns
+  const ge::LoopLength one_lap = ge::loop_laps(0.0175, hour, 1.0, 1);
+  EXPECT_EQ(one_lap.laps, 1);
+  EXPECT_GT(one_lap.drift_laps, budget);  // Phobos's spin as a float: 0.3 degrees an hour
+  const ge::LoopLength phobos = ge::loop_laps(0.0175, hour, budget, 1000);
+  EXPECT_EQ(phobos.laps, 25);  // 0.4375 s, which a float holds exactly, as it does 24 times that
+  EXPECT_LT(phobos.drift_laps, 1e-9);
+  EXPECT_EQ(ge::loop_laps(4, hour, budget, 1000).laps, 1);
+  const ge::LoopLength moon = ge::loop_laps(0.0969, hour, budget, 1000);
+  EXPECT_GT(moon.laps, 1);
+  EXPECT_LE(moon.drift_laps, budget);
+}
+
 cg::scene::Transform timed_rotate(double period, glm::vec3 axis) {
   return {cg::scene::TimedRotate{period, axis}, {}};
 }
@@ -69,13 +83,13 @@ ge::SamplingOptions over(double cycle) {
   return o;
 }
 
-TEST(ExportChannels, timed_rotate_keys_every_16th_of_a_lap_reproduce_the_engine_between_keys) {
+TEST(ExportChannels, timed_rotate_keys_every_20th_of_a_lap_reproduce_the_engine_between_keys) {
   const auto t = timed_rotate(3, {1, 2, 0.5f});
   const auto channels = ge::sample_transform(t, over(30));
   ASSERT_EQ(channels.size(), 1u);
   const ge::Channel& c = channels[0];
   EXPECT_EQ(c.path, ge::Channel::Path::kRotation);
-  EXPECT_EQ(c.times.size(), 161u);  // 10 laps of 16 keys, and the last at 30 s
+  EXPECT_EQ(c.times.size(), 201u);  // 10 laps of 20 keys, and the last at 30 s
   EXPECT_FLOAT_EQ(c.times.back(), 30.0f);
   double worst = 0;
   for (int i = 0; i <= 3000; ++i) worst = std::max(worst, angle_between(ge::play_rotation(c, i * 0.01), engine_rotation(t, i * 0.01)));
@@ -185,7 +199,8 @@ std::vector<float> floats(const cg::gltf::Document& doc, int index) {
   const Json& v = doc.json["bufferViews"][a["bufferView"].get<std::size_t>()];
   const std::size_t components = a["type"] == "VEC4" ? 4 : a["type"] == "VEC3" ? 3 : a["type"] == "VEC2" ? 2 : 1;
   std::vector<float> out(a["count"].get<std::size_t>() * components);
-  std::memcpy(out.data(), doc.bin.data() + v["byteOffset"].get<std::size_t>(), out.size() * sizeof(float));
+  std::memcpy(out.data(), doc.bin.data() + v["byteOffset"].get<std::size_t>() + a.value("byteOffset", std::size_t{0}),
+              out.size() * sizeof(float));
   return out;
 }
 
@@ -292,6 +307,30 @@ TEST_F(ExportScene, a_players_node_matrices_equal_the_engines_world_matrices_at_
         for (int r = 0; r < 4; ++r)
           EXPECT_NEAR(worlds[i][c][r], frame.items[i].world[c][r], 2e-3) << "model " << i << " t=" << t;
   }
+}
+
+TEST_F(ExportScene, loops_are_one_animation_a_period_each_a_whole_number_of_laps_long) {
+  const auto scene = parse(kNestedScene);
+  ge::ExportOptions options;
+  options.layout = ge::AnimationLayout::kLoops;
+  ge::ExportSummary summary;
+  const cg::gltf::Document doc = ge::build_document(scene, options, summary);
+  EXPECT_EQ(summary.animations, 3u);  // 4 s, 5 s and 2.5 s
+  ASSERT_EQ(doc.json["animations"].size(), 3u);
+  EXPECT_DOUBLE_EQ(doc.json["scenes"][0]["extras"]["cg_common_cycle"].get<double>(), 20.0);
+  for (const Json& anim : doc.json["animations"]) {
+    const std::string name = anim["name"];
+    const double length = std::stod(name.substr(5));  // "loop 4 s"
+    for (const Json& sampler : anim["samplers"]) {
+      const std::vector<float> times = floats(doc, sampler["input"].get<int>());
+      EXPECT_EQ(times.front(), 0.0f) << name;
+      EXPECT_FLOAT_EQ(times.back(), static_cast<float>(length)) << name;
+    }
+  }
+  // The aligned path's translation and rotation share one time accessor.
+  const Json& path = doc.json["animations"][1];
+  ASSERT_EQ(path["samplers"].size(), 2u);
+  EXPECT_EQ(path["samplers"][0]["input"], path["samplers"][1]["input"]);
 }
 
 TEST_F(ExportScene, one_vertex_set_per_model_file_shared_by_a_mesh_per_material) {
