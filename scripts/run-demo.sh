@@ -15,7 +15,7 @@ cd "$build/examples"
 # The demo as glTF 2.0 too (animated; opens in Blender, three.js and online viewers).
 if [ "${DEMO_EXPORT:-1}" != 0 ]; then
   mkdir -p "$root/out"
-  # One animation a period, each looped on its own (1.9 MiB; one over the cycle is 117 MiB).
+  # One animation a period, each looped on its own (1.9 MiB; one over the cycle is 145 MiB).
   "$build/engine/engine" "$scene" --export "$root/out/solar.glb" --export-animation loops
 fi
 if [ -n "${DISPLAY:-}" ] && "$build/engine/engine" --check-display 2>/dev/null; then

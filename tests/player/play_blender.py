@@ -23,7 +23,7 @@ import sys
 import tempfile
 
 import bpy
-from mathutils import Matrix, Vector
+from mathutils import Matrix
 
 try:
     import numpy
@@ -99,6 +99,13 @@ def corrupt_key(doc, binary, times):
         struct.pack_into("<%df" % m, binary, out_at, *values)
         return {"animation": a, "node": channel["target"]["node"], "key": best, "time": keys[best], "delta": delta}
     fail("--corrupt-key: the file has no translation channel")
+
+
+def angle_degrees(a, b):
+    """The angle between two 3-vectors, in double precision and exact for tiny angles (mathutils'
+    Vector.angle takes an acos of floats: nothing under 0.02 degrees)."""
+    cross = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    return math.degrees(math.atan2(math.hypot(*cross), sum(x * y for x, y in zip(a, b))))
 
 
 def main():
@@ -183,9 +190,9 @@ def main():
             position = (ours.translation - theirs.translation).length
             angle = 0.0
             for c in range(3):
-                a = Vector([ours[r][c] for r in range(3)]).normalized()
-                b = Vector([theirs[r][c] for r in range(3)]).normalized()
-                angle = max(angle, math.degrees(a.angle(b, 0.0)))
+                a = [ours[r][c] for r in range(3)]
+                b = [theirs[r][c] for r in range(3)]
+                angle = max(angle, angle_degrees(a, b))
             allowed = REL_POSITION * extent[g] + FLOAT_ROUNDING * (reach[g] + 1)
             over = max(position / allowed, angle / ANGLE_DEGREES)
             shortest = engine["shortest_period"][g]
