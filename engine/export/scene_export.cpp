@@ -179,11 +179,19 @@ class AnimationWriter {
     if (input == inputs_.end()) input = inputs_.emplace(c.times, accessor(c.times, 1, true)).first;
     const bool rotation = c.path == Channel::Path::kRotation;
     const int components = rotation ? 4 : 3;
-    auto output = outputs_.find(c.values);  // and the same values (spins of one axis and laps)
-    if (output == outputs_.end()) output = outputs_.emplace(c.values, accessor(c.values, components, false)).first;
+    // And the same values (the loops' spins of one axis and laps): looked up for short channels
+    // only, as a long one (the cycle layout's) is never repeated and would be held twice.
+    int output = -1;
+    if (c.values.size() <= kShareValuesUpTo) {
+      auto same = outputs_.find(c.values);
+      if (same == outputs_.end()) same = outputs_.emplace(c.values, accessor(c.values, components, false)).first;
+      output = same->second;
+    } else {
+      output = accessor(c.values, components, false);
+    }
     anim.samplers.push_back(
         {{"input", input->second},
-         {"output", output->second},
+         {"output", output},
          {"interpolation", c.interpolation == Channel::Interpolation::kCubicSpline ? "CUBICSPLINE" : "LINEAR"}});
     anim.channels.push_back({{"sampler", anim.samplers.size() - 1},
                              {"target", {{"node", node}, {"path", rotation ? "rotation" : "translation"}}}});
@@ -216,6 +224,7 @@ class AnimationWriter {
 
  private:
   static constexpr int kFloat = 5126;
+  static constexpr std::size_t kShareValuesUpTo = 1 << 16;  // floats
 
   // A FLOAT accessor of `data` (`components` a key: 1 for times, with their bounds, which glTF
   // requires of an animation's input), its bufferView filled in by write_views.
