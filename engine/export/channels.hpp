@@ -17,7 +17,9 @@
 //    until both a slerp and a normalised lerp between neighbours stay within the angle
 //    tolerance of the engine's frame.
 // Each channel covers [0, cycle]: its lap's keys repeated, the last key at `cycle` itself (the
-// loops layout passes the motion's own period as the cycle: one lap).
+// loops layout passes its loop's length: a whole number of laps). Each key holds the engine's
+// value at its float time; a timed rotate's at its exact time instead where the two are within a
+// tenth of the angle tolerance, so that its laps' keys are equal values (stored once).
 // Every channel's error is measured against the engine at points between its keys, with the key
 // times and values rounded to float as a player reads them (a rotation's: the larger of slerp's
 // and the normalised lerp's).
