@@ -125,10 +125,10 @@ TEST(ExportChannels, catmull_rom_translate_is_linear_keys_within_the_bound_of_th
   EXPECT_LT(c.times.size(), 2 * 2048u);
 }
 
-TEST(ExportChannels, a_key_off_by_a_tenth_of_the_bound_is_measured) {
+TEST(ExportChannels, a_key_moved_just_past_the_bound_is_seen) {
   const auto t = path(10, false);
   ge::Channel c = ge::sample_transform(t, over(10))[0];
-  c.values[3 * 5] += 2e-3f;  // key 5's x, about 1.4e-4 of the path's size
+  c.values[3 * 5] += 2e-3f;  // key 5's x: 1.3e-4 of the path's size, past the 1e-4 bound
   EXPECT_GT(worst_position(c, t, 10, 20011), 1.5e-3);
 }
 
