@@ -22,6 +22,8 @@ add_library(cg_engine_core STATIC
   view/orbit_camera.cpp
   view/fly_camera.cpp
   view/viewer.cpp
+  view/view_rect.cpp
+  view/time_window.cpp
   view/input_script.cpp
   view/selection.cpp
   view/live_reload.cpp

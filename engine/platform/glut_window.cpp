@@ -1,7 +1,9 @@
 // The interactive window: GLUT (freeglut) turns what the user does into view::InputEvents, which
 // go to the ImGui panel first and, unless it keeps them, to the Viewer; each frame redraws with
-// the same Renderer as the headless path, then the panel over it. GLEW checks the context offers
-// what the renderer needs. This file holds no scene logic.
+// the same Renderer as the headless path into the view (the part of the window the panel leaves,
+// view::lay_out_panel), then the panel beside it. Clicks are picked in the view's own
+// coordinates. GLEW checks the context offers what the renderer needs. This file holds no scene
+// logic.
 #include <GL/glew.h>
 // GLEW first: it must come before any other GL header.
 #include <GL/freeglut.h>
@@ -26,11 +28,13 @@
 #include "render/view_setup.hpp"
 #include "ui/imgui_layer.hpp"
 #include "ui/panel.hpp"
+#include "ui/status_strip.hpp"
 #include "view/frame_times.hpp"
 #include "view/input_script.hpp"
 #include "view/scene_outline.hpp"
 #include "view/script_player.hpp"
 #include "view/selection.hpp"
+#include "view/view_rect.hpp"
 #include "view/viewer.hpp"
 
 namespace cg::engine {
@@ -42,6 +46,8 @@ struct WindowState {
   std::unique_ptr<view::Viewer> viewer;
   std::unique_ptr<ui::ImGuiLayer> imgui;
   ui::Panel panel;
+  ui::StatusStrip status;
+  view::ViewRect view_rect;  // where the last frame drew the scene (window pixels, top-left origin)
   anim::Frame frame;
   render::FrameStats stats;  // the last frame's, for the title and the panel
   view::FrameTimes frame_times;
@@ -63,8 +69,9 @@ WindowState* g = nullptr;
 
 double seconds_now() { return glutGet(GLUT_ELAPSED_TIME) / 1000.0; }
 
-// `line` is the script line asking for it (0 for the p key).
-void save_screenshot(const std::string& path, int line) {
+// `line` is the script line asking for it (0 for the p key). `view_only`: the 3D view alone (what
+// the p key saves), else the whole window as shown (a script's screenshot: the panel included).
+void save_screenshot(const std::string& path, int line, bool view_only) {
   try {
     // The scene now shown (it may have been reloaded) names the inputs.
     const std::string refusal = RunInputs(g->live->scene(), g->script_file).overwrite_refusal(path);
@@ -73,8 +80,16 @@ void save_screenshot(const std::string& path, int line) {
       if (line > 0) throw UserError(SourcePos{g->script_file, line}, what);
       throw UserError(what);
     }
-    write_png(path, render::read_framebuffer(g->viewer->width(), g->viewer->height()));
-    std::printf("wrote %s (t=%g s)\n", shown_path(path).c_str(), g->viewer->clock().time());
+    const view::ViewRect& r = g->view_rect;
+    if (view_only)
+      write_png(path, render::read_framebuffer_area(r.x, g->viewer->height() - r.y - r.height, r.width, r.height));
+    else
+      write_png(path, render::read_framebuffer(g->viewer->width(), g->viewer->height()));
+    if (view_only)
+      std::printf("wrote %s (the 3D view, %dx%d; t=%g s)\n", shown_path(path).c_str(), r.width, r.height,
+                  g->viewer->clock().time());
+    else
+      std::printf("wrote %s (t=%g s)\n", shown_path(path).c_str(), g->viewer->clock().time());
   } catch (const UserError& e) {
     std::fprintf(stderr, "engine: %s\n", message_line(e.what()).c_str());
     if (g->scripted) g->exit_status = 1;
@@ -128,10 +143,13 @@ void update_title(int now_ms, bool force) {
   glutSetWindowTitle(title.c_str());
 }
 
-// The selection under a click, answered by drawing the frame's models as indices.
+// The selection under a click at window pixel (x, y), answered by drawing the frame's models as
+// indices; a click outside the view (on what the panel left of the window) picks nothing.
 void pick(const render::ViewSetup& view, int x, int y) {
+  const view::ViewRect& r = g->view_rect;
+  if (!r.contains(x, y)) return;
   scene::Scene& scene = g->live->scene();
-  const auto item = render::pick_item(g->live->renderer(), g->frame, view, g->viewer->options(), x, y);
+  const auto item = render::pick_item(g->live->renderer(), g->frame, view, g->viewer->options(), x - r.x, y - r.y);
   const view::Selection s = item ? view::selection_of_item(scene, g->frame, *item) : view::Selection{};
   g->viewer->select(s, view::describe(scene, s));
 }
@@ -165,30 +183,42 @@ void display() {
   if (reload == platform::LiveScene::Outcome::kReloaded) g->cycle = view::scene_cycle(g->live->scene());
   if (reload != platform::LiveScene::Outcome::kNothing) update_title(now, true);
 
-  // The panel is laid out first, so what it changes shows in this very frame.
+  // The panel is laid out first, so what it changes (its width too) shows in this very frame.
   const bool panel = g->imgui && v.panel_visible();
+  const bool strip = g->imgui && g->status.update(g->live->reload().error(), now / 1000.0);
+  if (panel || strip) g->imgui->begin_frame();
   if (panel) {
-    g->imgui->begin_frame();
     ui::PanelInput in{v, g->live->scene(), g->stats, g->frame_times, g->live->warnings(),
                       g->live->reload().error(), g->cycle};
     g->panel.draw(in);
   }
+  const view::PanelLayout layout = g->panel.layout(v.width(), v.height(), panel);
+  g->view_rect = layout.view;
+  if (strip) g->status.draw(layout.view);
 
   scene::Scene& scene = g->live->scene();
   g->live->animator().evaluate(v.clock().time(), g->frame);
   v.track(view::selection_centre(scene, g->frame, v.selection()));
-  const render::ViewSetup view = render::view_from_camera(v.camera(), v.width(), v.height());
+  const view::ViewRect& r = layout.view;
+  const render::ViewSetup view = render::view_in_window(v.camera(), r.x, r.y, r.width, r.height, v.height());
   if (const auto at = v.take_pick_request()) pick(view, at->first, at->second);
+  if (layout.mode != view::PanelMode::kHidden) {  // what the view leaves: the panel's background
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(0, 0, v.width(), v.height());
+    const glm::vec3& bg = v.options().background;
+    glClearColor(bg.r, bg.g, bg.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
   g->stats = g->live->renderer().draw(g->frame, view, v.options());
   render::draw_highlight(g->live->renderer(), g->frame, view, v.options(),
                          view::selected_items(scene, g->frame, v.selection()));
-  if (panel) g->imgui->end_frame();
+  if (panel || strip) g->imgui->end_frame();
 
-  if (work.screenshot) save_screenshot(*work.screenshot, work.screenshot_line);
+  if (work.screenshot) save_screenshot(*work.screenshot, work.screenshot_line, false);
   if (v.take_screenshot_request()) {
     char name[64];
     std::snprintf(name, sizeof name, "screenshot-%03d.png", g->screenshot_count++);
-    save_screenshot(name, 0);
+    save_screenshot(name, 0, true);
   }
   if (v.take_help_request()) std::fputs(view::key_bindings_text().c_str(), stdout);
   const std::string message = v.take_message();

@@ -58,7 +58,7 @@ std::optional<std::size_t> pick_item(const Renderer& renderer, const anim::Frame
   if (x < 0 || y < 0 || x >= view.width || y >= view.height) return std::nullopt;
   const Code code = Code::of_framebuffer();
 
-  glViewport(0, 0, view.width, view.height);
+  glViewport(view.x, view.y, view.width, view.height);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   set_raster_state(options);
@@ -81,7 +81,7 @@ std::optional<std::size_t> pick_item(const Renderer& renderer, const anim::Frame
   const int w = x1 - x0 + 1, h = y1 - y0 + 1;
   std::vector<unsigned char> pixels(static_cast<std::size_t>(w) * h * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(x0, y0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  glReadPixels(view.x + x0, view.y + y0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
 
   std::optional<std::size_t> best;
   int best_distance = 0;

@@ -20,8 +20,9 @@ namespace cg::render {
 // hit exactly); the model drawn at the cursor's own pixel always wins.
 inline constexpr int kPickRadius = 2;
 
-// Index into frame.items of the model drawn at window pixel (x, y), top-left origin, or the one
-// drawn nearest to it within kPickRadius; nullopt when only background is there.
+// Index into frame.items of the model drawn at pixel (x, y) of the view (top-left origin, relative
+// to the viewport's top-left corner, not the window's), or the one drawn nearest to it within
+// kPickRadius; nullopt when only background is there or (x, y) lies outside the view.
 std::optional<std::size_t> pick_item(const Renderer& renderer, const anim::Frame& frame,
                                      const ViewSetup& view, const RenderOptions& options, int x, int y);
 

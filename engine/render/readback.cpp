@@ -8,19 +8,14 @@
 
 namespace cg::render {
 
-Image read_framebuffer(int width, int height) {
-  Image image;
-  read_framebuffer(width, height, image);
-  return image;
-}
-
-void read_framebuffer(int width, int height, Image& image) {
+namespace {
+void read_area(int x, int y, int width, int height, Image& image) {
   image.width = width;
   image.height = height;
   image.pixels.resize(static_cast<std::size_t>(width) * height * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glFinish();
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+  glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
   // GL's rows run bottom to top: swap them through one row of scratch.
   const std::size_t row = static_cast<std::size_t>(width) * 4;
   std::vector<std::uint8_t> scratch(row);
@@ -32,6 +27,22 @@ void read_framebuffer(int width, int height, Image& image) {
     std::memcpy(bottom, scratch.data(), row);
   }
   for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
+}
+
+}  // namespace
+
+Image read_framebuffer(int width, int height) {
+  Image image;
+  read_area(0, 0, width, height, image);
+  return image;
+}
+
+void read_framebuffer(int width, int height, Image& image) { read_area(0, 0, width, height, image); }
+
+Image read_framebuffer_area(int x, int y, int width, int height) {
+  Image image;
+  read_area(x, y, width, height, image);
+  return image;
 }
 
 }  // namespace cg::render

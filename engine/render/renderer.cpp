@@ -36,7 +36,10 @@ Renderer::Renderer(const scene::Scene& scene) : scene_(scene) {
 
 FrameStats Renderer::draw(const anim::Frame& frame, const ViewSetup& view,
                           const RenderOptions& options) {
-  glViewport(0, 0, view.width, view.height);
+  glViewport(view.x, view.y, view.width, view.height);
+  // The clear, too, stays inside the viewport: the rest of the window is not the view's.
+  glScissor(view.x, view.y, view.width, view.height);
+  glEnable(GL_SCISSOR_TEST);
   glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   set_raster_state(options);
@@ -52,7 +55,9 @@ FrameStats Renderer::draw(const anim::Frame& frame, const ViewSetup& view,
   glDisable(GL_TEXTURE_2D);
   if (options.axes) draw_axes();
   if (options.curves) draw_paths(frame, view.view);
-  return draw_models(frame, view, options, lit);
+  const FrameStats stats = draw_models(frame, view, options, lit);
+  glDisable(GL_SCISSOR_TEST);
+  return stats;
 }
 
 void Renderer::set_up_lights(bool lit, std::uint32_t lights_off) {

@@ -23,4 +23,11 @@ ViewSetup view_from_camera(const scene::Camera& camera, int width, int height) {
   return v;
 }
 
+ViewSetup view_in_window(const scene::Camera& camera, int left, int top, int width, int height, int window_height) {
+  ViewSetup v = view_from_camera(camera, width, height);
+  v.x = left;
+  v.y = window_height - top - v.height;
+  return v;
+}
+
 }  // namespace cg::render

@@ -19,5 +19,5 @@ target_include_directories(cg_imgui_backends PUBLIC ${IMGUI_INCLUDE_DIRS} "${IMG
 target_link_libraries(cg_imgui_backends PUBLIC PkgConfig::IMGUI GLUT::GLUT)
 target_compile_options(cg_imgui_backends PRIVATE -w)  # not our code: its warnings are not ours to fix
 
-add_library(cg_ui STATIC imgui_layer.cpp panel.cpp)
+add_library(cg_ui STATIC imgui_layer.cpp panel.cpp panel_layout.cpp panel_flow.cpp panel_time.cpp status_strip.cpp)
 target_link_libraries(cg_ui PUBLIC cg_engine_core cg_imgui_backends)

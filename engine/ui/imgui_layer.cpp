@@ -43,6 +43,21 @@ void set_key(ImGuiIO& io, int index, bool down) {
   if (index >= 0 && index < static_cast<int>(IM_ARRAYSIZE(io.KeysDown))) io.KeysDown[index] = down;
 }
 
+// GLUT's nearest cursor to ImGui's.
+int glut_cursor(ImGuiMouseCursor c) {
+  switch (c) {
+    case ImGuiMouseCursor_TextInput: return GLUT_CURSOR_TEXT;
+    case ImGuiMouseCursor_ResizeEW: return GLUT_CURSOR_LEFT_RIGHT;
+    case ImGuiMouseCursor_ResizeNS: return GLUT_CURSOR_UP_DOWN;
+    case ImGuiMouseCursor_ResizeNWSE: return GLUT_CURSOR_BOTTOM_RIGHT_CORNER;
+    case ImGuiMouseCursor_ResizeNESW: return GLUT_CURSOR_BOTTOM_LEFT_CORNER;
+    case ImGuiMouseCursor_ResizeAll: return GLUT_CURSOR_CROSSHAIR;
+    case ImGuiMouseCursor_Hand: return GLUT_CURSOR_INFO;
+    case ImGuiMouseCursor_NotAllowed: return GLUT_CURSOR_DESTROY;
+    default: return GLUT_CURSOR_INHERIT;
+  }
+}
+
 int button_index(int glut_button) {
   return glut_button == GLUT_LEFT_BUTTON ? 0 : glut_button == GLUT_RIGHT_BUTTON ? 1 : 2;
 }
@@ -56,8 +71,17 @@ ImGuiLayer::ImGuiLayer(int width, int height) {
   io.IniFilename = nullptr;  // no imgui.ini left in the user's folder
   io.LogFilename = nullptr;
   ImGui::StyleColorsDark();
+  // Opaque: nothing of the scene shows through the panel or its tooltips (and nothing is blended
+  // with what lies under them but ImGui's own frames).
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.Colors[ImGuiCol_WindowBg].w = 1.0f;
+  style.Colors[ImGuiCol_PopupBg].w = 1.0f;
+  style.WindowRounding = 0.0f;
   ImGui_ImplGLUT_Init();
   ImGui_ImplOpenGL2_Init();
+  // The panel's edge is dragged to resize it, which ImGui allows only where the backend shows
+  // its mouse cursors: end_frame() does (GLUT's own backend does not).
+  io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;
   ImGui_ImplGLUT_ReshapeFunc(width, height);
 }
 
@@ -130,6 +154,8 @@ void ImGuiLayer::begin_frame() {
 void ImGuiLayer::end_frame() {
   ImGui::Render();
   ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+  const int cursor = glut_cursor(ImGui::GetMouseCursor());
+  if (cursor != cursor_) glutSetCursor(cursor_ = cursor);
 }
 
 }  // namespace cg::ui

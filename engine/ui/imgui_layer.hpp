@@ -40,6 +40,7 @@ class ImGuiLayer {
   void press_key(int index, bool down);
 
   int last_x_ = 0, last_y_ = 0;  // the pointer, for wheel events (which carry no position)
+  int cursor_ = -1;              // the GLUT cursor last set (-1: none yet)
   // Pressed since the last begin_frame(): ImGui has not seen these down yet.
   std::array<bool, 512> key_fresh_{};
   std::array<bool, 3> button_fresh_{};

@@ -2,33 +2,21 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 
+#include "ui/panel_flow.hpp"
 #include "view/scene_outline.hpp"
 
 namespace cg::ui {
 
 namespace {
 
-constexpr float kPanelWidth = 340.0f;
 constexpr float kLabelWidth = 120.0f;  // what sliders leave for their label
 const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
 const ImVec4 kWarningColour(1.0f, 0.8f, 0.35f, 1.0f);
-
-// "solar.xml:35": the place without the folders, which the tooltip shows in full.
-std::string place(const SourcePos& where) {
-  const auto slash = where.file.find_last_of('/');
-  SourcePos shown{slash == std::string::npos ? where.file : where.file.substr(slash + 1), where.line};
-  return shown.str();
-}
-
-void place_after(const SourcePos& where) {
-  ImGui::SameLine();
-  ImGui::TextDisabled("%s", place(where).c_str());
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", where.str().c_str());
-}
 
 }  // namespace
 
@@ -38,7 +26,11 @@ void Panel::remember(const std::string& label, bool box_at_left) {
   const float box = a.x + ImGui::GetFrameHeight() * 0.5f;
   const float label_start = a.x + ImGui::GetTreeNodeToLabelSpacing() + 4.0f;
   const float x = box_at_left ? std::min((a.x + b.x) * 0.5f, box) : std::min((a.x + b.x) * 0.5f, label_start);
-  controls_[label] = {static_cast<int>(std::lround(x)), static_cast<int>(std::lround((a.y + b.y) * 0.5f))};
+  const float y = (a.y + b.y) * 0.5f;
+  // A control scrolled past the window's edge is not on screen, whatever ImGui's clipping says.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  if (x < 0.0f || y < 0.0f || x >= display.x || y >= display.y) return;
+  controls_[label] = {static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y))};
 }
 
 std::optional<std::pair<int, int>> Panel::control_centre(const std::string& label) const {
@@ -52,50 +44,30 @@ void Panel::select(PanelInput& in, const view::Selection& selection) {
   shown_selection_ = selection;  // made here: already in sight
 }
 
-void Panel::draw(PanelInput& in) {
-  controls_.clear();
-  if (!(in.viewer.selection() == shown_selection_)) {
-    shown_selection_ = in.viewer.selection();
-    reveal_ = !shown_selection_.empty();
+void Panel::sections(PanelInput& in) {
+  ImGui::PushItemWidth(-kLabelWidth);
+  if (!in.reload_error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+    ImGui::TextWrapped("The scene files do not load; showing the last good scene.\n%s", in.reload_error.c_str());
+    ImGui::PopStyleColor();
+    remember("error");
+    ImGui::Separator();
   }
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Once);
-  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, std::max(120.0f, io.DisplaySize.y - 16)), ImGuiCond_Once);
-  ImGui::SetNextWindowBgAlpha(0.88f);
-  bool open = true;
-  if (ImGui::Begin("Viewer (u hides this panel)", &open)) {
-    ImGui::PushItemWidth(-kLabelWidth);
-    if (!in.reload_error.empty()) {
-      ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
-      ImGui::TextWrapped("The scene files do not load; showing the last good scene.\n%s",
-                         in.reload_error.c_str());
-      ImGui::PopStyleColor();
-      remember("error");
-      ImGui::Separator();
-    }
-    scene_section(in);
-    time_section(in);
-    view_section(in);
-    lights_section(in);
-    stats_section(in);
-    const std::string header = "Load warnings (" + std::to_string(in.warnings.size()) + ")###warnings";
-    const bool warnings_open = ImGui::CollapsingHeader(header.c_str());
-    remember("Load warnings");
-    if (warnings_open) {
-      if (in.warnings.empty()) ImGui::TextDisabled("none");
-      ImGui::PushStyleColor(ImGuiCol_Text, kWarningColour);
-      for (const std::string& w : in.warnings) ImGui::TextWrapped("%s", w.c_str());
-      ImGui::PopStyleColor();
-    }
-    ImGui::PopItemWidth();
+  scene_section(in);
+  time_section(in);
+  view_section(in);
+  lights_section(in);
+  stats_section(in);
+  const std::string header = "Load warnings (" + std::to_string(in.warnings.size()) + ")###warnings";
+  const bool warnings_open = ImGui::CollapsingHeader(header.c_str());
+  remember("Load warnings");
+  if (warnings_open) {
+    if (in.warnings.empty()) ImGui::TextDisabled("none");
+    ImGui::PushStyleColor(ImGuiCol_Text, kWarningColour);
+    for (const std::string& w : in.warnings) ImGui::TextWrapped("%s", w.c_str());
+    ImGui::PopStyleColor();
   }
-  ImGui::End();
-  if (!open) {
-    in.viewer.set_panel_visible(false);
-    std::puts("panel off (u shows it again)");
-  }
-  shown_ = controls_;
-  reveal_ = false;
+  ImGui::PopItemWidth();
 }
 
 void Panel::scene_section(PanelInput& in) {
@@ -104,9 +76,16 @@ void Panel::scene_section(PanelInput& in) {
   if (!open) return;
   ImGui::TextWrapped("%s", in.scene.file.c_str());
   const view::Selection& s = in.viewer.selection();
-  ImGui::Text("selected: %s", view::describe(in.scene, s).c_str());
+  // Named as on the terminal, with the scene file's folders left out (the full text on hover).
+  const std::string named = view::describe(in.scene, s);
+  std::string shown = named;
+  const auto slash = in.scene.file.find_last_of('/');
+  const auto at = shown.rfind(in.scene.file);
+  if (slash != std::string::npos && at != std::string::npos) shown.erase(at, slash + 1);
+  ImGui::TextWrapped("selected: %s", shown.c_str());
+  if (shown != named && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", named.c_str());
   if (!s.empty()) {
-    ImGui::SameLine();
+    same_line_if_fits(button_width("clear"));
     if (ImGui::SmallButton("clear")) select(in, {});
     remember("clear");
   }
@@ -116,9 +95,44 @@ void Panel::scene_section(PanelInput& in) {
   ImGui::EndDisabled();
   remember("follow selection", true);
   if (in.scene.groups.empty()) return;
+  // The tree in a table: what each row is on the left, its line in a column of its own (with the
+  // file's name too where it is not the scene file); the full file:line on hover.
+  const std::string widest = ":" + std::to_string(std::max(1, in.scene.groups.back().where.line)) + "0";
+  const float place_width = ImGui::CalcTextSize(widest.c_str()).x;
+  if (!ImGui::BeginTable("##tree", 2, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_NoSavedSettings)) return;
+  ImGui::TableSetupColumn("group tree", ImGuiTableColumnFlags_WidthStretch);
+  ImGui::TableSetupColumn("line", ImGuiTableColumnFlags_WidthFixed, place_width);
+  ImGui::TableHeadersRow();
   const std::vector<std::vector<int>> children = view::group_children(in.scene);
+  tree_file_ = in.scene.file;
   group_node(in, 0, children);
+  ImGui::EndTable();
 }
+
+namespace {
+
+// Starts a row of the tree table; returns what its first cell has to spare.
+float tree_row() {
+  ImGui::TableNextRow();
+  ImGui::TableSetColumnIndex(0);
+  return ImGui::GetContentRegionAvail().x;
+}
+
+// The row's place in the second column: `:13` in `scene_file`, `other.xml:13` elsewhere; the full
+// place on hover.
+void place_cell(const SourcePos& where, const std::string& scene_file) {
+  ImGui::TableSetColumnIndex(1);
+  const std::string text = where.file == scene_file ? ":" + std::to_string(where.line) : short_place(where);
+  ImGui::TextDisabled("%s", text.c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", where.str().c_str());
+}
+
+// A tree row's label needs the arrow's room and its text.
+float row_needs(const std::string& text) {
+  return ImGui::GetTreeNodeToLabelSpacing() + ImGui::CalcTextSize(text.c_str()).x;
+}
+
+}  // namespace
 
 void Panel::group_node(PanelInput& in, int group, const std::vector<std::vector<int>>& children) {
   const scene::Group& g = in.scene.groups[static_cast<std::size_t>(group)];
@@ -126,29 +140,38 @@ void Panel::group_node(PanelInput& in, int group, const std::vector<std::vector<
   ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_OpenOnDoubleClick |
                              ImGuiTreeNodeFlags_SpanAvailWidth;
   if (s.group == group && s.model < 0) flags |= ImGuiTreeNodeFlags_Selected;
+  const std::string text = view::group_text(in.scene, group);
+  const float avail = tree_row();  // before SetNextItemOpen: that is for the tree node itself
   if (group == 0) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   const bool holds_selection = !s.empty() && view::group_within(in.scene, s.group, group);
   if (reveal_ && holds_selection && !(s.group == group && s.model < 0)) ImGui::SetNextItemOpen(true);
-  const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<std::intptr_t>(group + 1)),
-                                      flags, "%s", view::group_text(in.scene, group).c_str());
+  const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<std::intptr_t>(group + 1)), flags, "%s",
+                                      fitted(text, avail - ImGui::GetTreeNodeToLabelSpacing()).c_str());
   if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) select(in, {group, -1});
   if (reveal_ && s.group == group && s.model < 0) ImGui::SetScrollHereY(0.5f);
   remember("group " + std::to_string(group));
-  place_after(g.where);
+  whole_text_on_hover(text, row_needs(text), avail);
+  place_cell(g.where, tree_file_);
   if (!open) return;
 
   for (const scene::Transform& t : g.transforms) {
-    const std::string text = view::transform_text(t);
+    const std::string line = view::transform_text(t);
+    const float room = tree_row();
     if (const auto* path = std::get_if<scene::TimedTranslate>(&t.op)) {
-      const bool points_open = ImGui::TreeNode(&t, "%s", text.c_str());
-      place_after(t.where);
+      const bool points_open = ImGui::TreeNode(&t, "%s", fitted(line, room - ImGui::GetTreeNodeToLabelSpacing()).c_str());
+      whole_text_on_hover(line, row_needs(line), room);
+      place_cell(t.where, tree_file_);
       if (points_open) {
-        for (const glm::vec3& p : path->points) ImGui::BulletText("%s", view::point_text(p).c_str());
+        for (const glm::vec3& p : path->points) {
+          tree_row();
+          ImGui::BulletText("%s", view::point_text(p).c_str());
+        }
         ImGui::TreePop();
       }
     } else {
-      ImGui::BulletText("%s", text.c_str());
-      place_after(t.where);
+      ImGui::BulletText("%s", fitted(line, room - ImGui::GetTreeNodeToLabelSpacing()).c_str());
+      whole_text_on_hover(line, row_needs(line), room);
+      place_cell(t.where, tree_file_);
     }
   }
   for (std::size_t m = 0; m < g.models.size(); ++m) {
@@ -156,53 +179,25 @@ void Panel::group_node(PanelInput& in, int group, const std::vector<std::vector<
     const bool selected = s.group == group && s.model == static_cast<int>(m);
     ImGuiTreeNodeFlags model_flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth;
     if (selected) model_flags |= ImGuiTreeNodeFlags_Selected;
-    const bool model_open = ImGui::TreeNodeEx(&model, model_flags, "%s", view::model_text(in.scene, model).c_str());
+    const std::string line = view::model_text(in.scene, model);
+    const float room = tree_row();
+    const bool model_open =
+        ImGui::TreeNodeEx(&model, model_flags, "%s", fitted(line, room - ImGui::GetTreeNodeToLabelSpacing()).c_str());
     if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) select(in, {group, static_cast<int>(m)});
     if (reveal_ && selected) ImGui::SetScrollHereY(0.5f);
     remember("model " + std::to_string(group) + "." + std::to_string(m));
-    place_after(model.where);
+    whole_text_on_hover(line, row_needs(line), room);
+    place_cell(model.where, tree_file_);
     if (model_open) {
-      for (const std::string& line : view::model_details(in.scene, model)) ImGui::TextWrapped("%s", line.c_str());
+      for (const std::string& detail : view::model_details(in.scene, model)) {
+        tree_row();
+        ImGui::TextWrapped("%s", detail.c_str());
+      }
       ImGui::TreePop();
     }
   }
   for (int child : children[static_cast<std::size_t>(group)]) group_node(in, child, children);
   ImGui::TreePop();
-}
-
-void Panel::time_section(PanelInput& in) {
-  const bool open = ImGui::CollapsingHeader("Time", ImGuiTreeNodeFlags_DefaultOpen);
-  remember("Time");
-  if (!open) return;
-  view::SceneClock& clock = in.viewer.clock();
-  bool playing = !clock.paused();
-  if (ImGui::Checkbox("play (space)", &playing)) clock.set_paused(!playing);
-  remember("play", true);
-  ImGui::SameLine(kPanelWidth * 0.35f);
-  if (ImGui::RadioButton("forwards", !clock.reversed())) clock.set_reversed(false);
-  remember("forwards", true);
-  ImGui::SameLine();
-  if (ImGui::RadioButton("backwards (v)", clock.reversed())) clock.set_reversed(true);
-  remember("backwards", true);
-  int exponent = static_cast<int>(std::lround(std::log2(clock.speed())));
-  char speed[32];
-  std::snprintf(speed, sizeof speed, "x%g", clock.speed());
-  if (ImGui::SliderInt("speed (. ,)", &exponent, -6, 6, speed)) clock.set_speed(std::ldexp(1.0, exponent));
-  remember("speed");
-  if (in.cycle > 0.0) {
-    const double t = clock.time();
-    const double lap = std::floor(t / in.cycle);
-    float phase = static_cast<float>(t - lap * in.cycle);
-    if (ImGui::SliderFloat("in cycle", &phase, 0.0f, static_cast<float>(in.cycle), "%.2f s"))
-      clock.set_time(lap * in.cycle + phase);
-    remember("in cycle");
-    ImGui::Text("t = %.3f s (cycle %g s)", t, in.cycle);
-  } else {
-    ImGui::Text("t = %.3f s (nothing in the scene moves)", clock.time());
-  }
-  ImGui::SameLine();
-  if (ImGui::SmallButton("t = 0")) clock.set_time(0.0);
-  remember("t = 0");
 }
 
 void Panel::view_section(PanelInput& in) {
@@ -221,18 +216,24 @@ void Panel::view_section(PanelInput& in) {
       {"lighting", "lighting (l)", &o.lighting},            {"textures", "textures (t)", &o.textures},
       {"frustum culling", "frustum culling (g)", &o.frustum_culling},
   };
-  int column = 0;
+  // As many switches a row as fit whole, in columns as wide as the widest.
+  float widest = 0.0f;
+  for (const Switch& s : switches) widest = std::max(widest, toggle_width(s.shown));
+  const float column = widest + ImGui::GetStyle().ItemSpacing.x;
+  const int per_row = std::max(1, static_cast<int>((ImGui::GetContentRegionAvail().x + ImGui::GetStyle().ItemSpacing.x) / column));
+  int index = 0;
   for (const Switch& s : switches) {
-    if (column++ % 2 == 1) ImGui::SameLine(kPanelWidth * 0.5f);
+    if (index % per_row != 0) ImGui::SameLine(static_cast<float>(index % per_row) * column + ImGui::GetStyle().WindowPadding.x);
+    ++index;
     ImGui::Checkbox(s.shown, s.flag);
     remember(s.label, true);
   }
   if (!(o == in.viewer.options())) in.viewer.set_options(o);
 
-  ImGui::Text("camera (c, 0):");
+  ImGui::TextUnformatted("camera (c, 0):");
   const view::CameraMode modes[] = {view::CameraMode::kScene, view::CameraMode::kOrbit, view::CameraMode::kFly};
   for (view::CameraMode m : modes) {
-    ImGui::SameLine();
+    same_line_if_fits(toggle_width(view::camera_mode_name(m)));
     if (ImGui::RadioButton(view::camera_mode_name(m), in.viewer.mode() == m) && in.viewer.mode() != m)
       in.viewer.set_mode(m);
     remember(view::camera_mode_name(m), true);
@@ -268,7 +269,7 @@ void Panel::lights_section(PanelInput& in) {
     if (light.type == scene::LightType::kSpot)
       ImGui::SliderFloat("cutoff", &light.cutoff_degrees, 0.5f, 90.0f, "%.1f deg");
     ImGui::ColorEdit3("diffuse", &light.diffuse.x, ImGuiColorEditFlags_NoInputs);
-    ImGui::SameLine();
+    same_line_if_fits(toggle_width("specular"));
     ImGui::ColorEdit3("specular", &light.specular.x, ImGuiColorEditFlags_NoInputs);
     ImGui::PopID();
   }
@@ -281,15 +282,15 @@ void Panel::stats_section(PanelInput& in) {
   if (!open) return;
   const view::FrameTimes& times = in.frame_times;
   const double fps = times.fps();
-  ImGui::Text("%.1f fps, %.2f ms a frame (slowest %.2f)", fps, fps > 0 ? 1000.0 / fps : 0.0,
+  ImGui::TextWrapped("%.1f fps, %.2f ms a frame (slowest %.2f)", fps, fps > 0 ? 1000.0 / fps : 0.0,
               times.max_milliseconds());
   std::array<float, view::FrameTimes::kCapacity> ms{};
   const std::size_t n = times.milliseconds(ms);
   ImGui::SetNextItemWidth(-1.0f);  // the whole width (1.86's PlotLines takes no negative size)
   ImGui::PlotLines("##frame times", ms.data(), static_cast<int>(n), 0, "frame time (ms)", 0.0f,
                    static_cast<float>(std::max(1.0, times.max_milliseconds() * 1.1)), ImVec2(0.0f, 48.0f));
-  ImGui::Text("%zu triangles in %zu draw calls", in.stats.triangles, in.stats.draw_calls);
-  ImGui::Text("%zu models drawn, %zu culled", in.stats.models_drawn, in.stats.models_culled);
+  ImGui::TextWrapped("%zu triangles in %zu draw calls", in.stats.triangles, in.stats.draw_calls);
+  ImGui::TextWrapped("%zu models drawn, %zu culled", in.stats.models_drawn, in.stats.models_culled);
 }
 
 }  // namespace cg::ui

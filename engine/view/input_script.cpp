@@ -106,11 +106,14 @@ std::vector<ScriptStep> parse_input_script(const std::string& text, const std::s
       need(4, "x0 y0 x1 y1");
       const int x0 = integer(args[0]), y0 = integer(args[1]), x1 = integer(args[2]), y1 = integer(args[3]);
       // The pointer gets there first, a frame before the button goes down, as a hand's does: the
-      // panel decides whether it keeps a press from where the pointer was at the last frame.
+      // panel decides whether it keeps a press from where the pointer was at the last frame. A
+      // frame between each step, so the panel sees the press where it was (its edge, a slider).
       push_event(InputEvent::mouse_move(x0, y0));
       steps.push_back(frame_step(line));
       push_event(InputEvent::mouse_button(MouseButton::kLeft, true, x0, y0));
+      steps.push_back(frame_step(line));
       push_event(InputEvent::mouse_move(x1, y1));
+      steps.push_back(frame_step(line));
       push_event(InputEvent::mouse_button(MouseButton::kLeft, false, x1, y1));
     } else if (command == "move") {
       need(2, "x y");

@@ -46,17 +46,24 @@ std::string group_text(const scene::Scene& scene, int group) {
   if (subgroups > 0) parts.push_back(plural(subgroups, "group", "groups"));
   std::string text = "group " + std::to_string(group);
   for (std::size_t i = 0; i < parts.size(); ++i) text.append(i == 0 ? ": " : ", ").append(parts[i]);
-  // A hint of what it draws: the first model below it, by its texture when it has one.
+  const std::string hint = group_hint(scene, group);
+  if (!hint.empty()) text.append(" (").append(hint).append(")");
+  return text;
+}
+
+std::string model_hint(const scene::Scene& scene, const scene::Model& model) {
+  const std::string& name =
+      model.texture >= 0 ? scene.textures[static_cast<std::size_t>(model.texture)].path : model.file;
+  const auto slash = name.find_last_of('/');
+  return slash == std::string::npos ? name : name.substr(slash + 1);
+}
+
+std::string group_hint(const scene::Scene& scene, int group) {
   for (std::size_t i = static_cast<std::size_t>(group); i < scene.groups.size(); ++i) {
     if (!group_within(scene, static_cast<int>(i), group)) break;  // pre-order: the subtree is a run
-    if (scene.groups[i].models.empty()) continue;
-    const scene::Model& m = scene.groups[i].models.front();
-    const std::string& name = m.texture >= 0 ? scene.textures[static_cast<std::size_t>(m.texture)].path : m.file;
-    const auto slash = name.find_last_of('/');
-    text.append(" (").append(slash == std::string::npos ? name : name.substr(slash + 1)).append(")");
-    break;
+    if (!scene.groups[i].models.empty()) return model_hint(scene, scene.groups[i].models.front());
   }
-  return text;
+  return "";
 }
 
 std::string point_text(const glm::vec3& p) { return number(p.x) + " " + number(p.y) + " " + number(p.z); }

@@ -17,6 +17,11 @@ std::vector<std::vector<int>> group_children(const scene::Scene& scene);
 // "group 3: 2 models, 1 group (earth.png)": what it holds directly, and the texture (else the
 // file) of the first model in its subtree.
 std::string group_text(const scene::Scene& scene, int group);
+// What tells a model apart at a glance: its texture's file name when it has one, else its model
+// file's ("venus.png", "planet.3d"), without folders.
+std::string model_hint(const scene::Scene& scene, const scene::Model& model);
+// The model_hint of the first model in `group`'s subtree (document order); empty when it has none.
+std::string group_hint(const scene::Scene& scene, int group);
 // "translate 1 2 3", "rotate 30° about 0 1 0", "scale 2 2 2",
 // "rotate 360° every 10 s about 0 1 0", "translate along 8 points, a lap every 10 s, aligned".
 std::string transform_text(const scene::Transform& transform);

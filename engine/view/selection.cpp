@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "view/scene_outline.hpp"
+
 namespace cg::view {
 
 namespace {
@@ -106,9 +108,14 @@ Selection resolve(const scene::Scene& scene, const SelectionPath& path) {
 std::string describe(const scene::Scene& scene, const Selection& selection) {
   if (!valid(scene, selection)) return "nothing";
   const scene::Group& g = scene.groups[static_cast<std::size_t>(selection.group)];
-  if (selection.model < 0) return "group " + std::to_string(selection.group) + " (" + g.where.str() + ")";
+  const std::string group = "group " + std::to_string(selection.group);
+  if (selection.model < 0) {
+    const std::string hint = group_hint(scene, selection.group);
+    return group + (hint.empty() ? "" : " (" + hint + ")") + " " + g.where.str();
+  }
   const scene::Model& m = g.models[static_cast<std::size_t>(selection.model)];
-  return "model " + m.file + " (" + m.where.str() + ")";
+  return "model " + std::to_string(selection.model) + " of " + group + " (" + model_hint(scene, m) + ") " +
+         m.where.str();
 }
 
 }  // namespace cg::view

@@ -51,8 +51,9 @@ SelectionPath path_of(const scene::Scene& scene, const Selection& selection);
 // of that file at that index) no longer exists.
 Selection resolve(const scene::Scene& scene, const SelectionPath& path);
 
-// For the terminal and the panel: "model planet.3d (solar.xml:40)", "group 3 (solar.xml:35)",
-// or "nothing".
+// For the terminal and the panel, by what tells it apart (its texture, else its model file, as
+// group_hint and model_hint give them) and its place: "group 4 (venus.png) solar.xml:71",
+// "model 0 of group 4 (venus.png) solar.xml:73", or "nothing".
 std::string describe(const scene::Scene& scene, const Selection& selection);
 
 }  // namespace cg::view

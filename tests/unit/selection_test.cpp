@@ -113,11 +113,17 @@ TEST(Selection, is_dropped_when_its_place_is_gone_or_holds_another_file) {
   EXPECT_TRUE(cg::view::resolve(before, cg::view::path_of(before, {})).empty());
 }
 
-TEST(Selection, describes_itself_with_its_place) {
-  const auto scene = tree();
-  EXPECT_EQ(cg::view::describe(scene, {1, 1}), "model c.3d (scene.xml:11)");
-  EXPECT_EQ(cg::view::describe(scene, {2, -1}), "group 2 (scene.xml:20)");
+TEST(Selection, describes_itself_by_what_tells_it_apart_and_its_place) {
+  auto scene = tree();
+  EXPECT_EQ(cg::view::describe(scene, {1, 1}), "model 1 of group 1 (c.3d) scene.xml:11");
+  EXPECT_EQ(cg::view::describe(scene, {2, -1}), "group 2 (d.3d) scene.xml:20");
+  EXPECT_EQ(cg::view::describe(scene, {0, -1}), "group 0 (a.3d) scene.xml:1") << "the first model below it";
   EXPECT_EQ(cg::view::describe(scene, {}), "nothing");
+  // Planets share one model file; their textures tell them apart.
+  scene.textures.push_back({"textures/venus.png", {}});
+  scene.groups[3].models[0].texture = 0;
+  EXPECT_EQ(cg::view::describe(scene, {3, -1}), "group 3 (venus.png) scene.xml:30");
+  EXPECT_EQ(cg::view::describe(scene, {3, 0}), "model 0 of group 3 (venus.png) scene.xml:31");
 }
 
 }  // namespace

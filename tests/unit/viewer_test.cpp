@@ -168,8 +168,8 @@ TEST(InputScript, parses_each_command) {
       "# comment\nkey m\npress w\nadvance 0.5\nrelease w\ndrag 1 2 30 40\nwheel -2\n"
       "resize 320 200\nscreenshot a.png\nquit\n",
       "s.txt");
-  // A drag is: the pointer to its start, a frame, button down, move, button up.
-  ASSERT_EQ(steps.size(), 2u + 1 + 1 + 1 + 5 + 2 + 1 + 1 + 1);
+  // A drag is: the pointer to its start, a frame, button down, a frame, move, a frame, button up.
+  ASSERT_EQ(steps.size(), 2u + 1 + 1 + 1 + 7 + 2 + 1 + 1 + 1);
   EXPECT_EQ(steps[0].event.key, 'm');
   EXPECT_EQ(steps[3].kind, cg::view::ScriptStep::Kind::kAdvance);
   EXPECT_DOUBLE_EQ(steps[3].seconds, 0.5);
@@ -177,9 +177,12 @@ TEST(InputScript, parses_each_command) {
   EXPECT_EQ(steps[6].kind, cg::view::ScriptStep::Kind::kAdvance);
   EXPECT_DOUBLE_EQ(steps[6].seconds, 0.0) << "a frame, no scene time";
   EXPECT_TRUE(steps[7].event.down);
-  EXPECT_EQ(steps[13].kind, cg::view::ScriptStep::Kind::kScreenshot);
-  EXPECT_EQ(steps[13].path, "a.png");
-  EXPECT_EQ(steps[13].line, 9);
+  EXPECT_EQ(steps[8].kind, cg::view::ScriptStep::Kind::kAdvance);
+  EXPECT_EQ(steps[10].kind, cg::view::ScriptStep::Kind::kAdvance);
+  EXPECT_FALSE(steps[11].event.down);
+  EXPECT_EQ(steps[15].kind, cg::view::ScriptStep::Kind::kScreenshot);
+  EXPECT_EQ(steps[15].path, "a.png");
+  EXPECT_EQ(steps[15].line, 9);
 }
 
 TEST(InputScript, errors_name_the_line) {

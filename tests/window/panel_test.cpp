@@ -13,19 +13,23 @@ using cg::test::kSceneArea;
 
 class Panel : public cg::test::WindowSession {};
 
-TEST_F(Panel, is_drawn_by_default_and_u_or_no_ui_hide_it) {
+TEST_F(Panel, is_drawn_by_default_beside_the_view_and_u_or_no_ui_hide_it) {
   const std::string scene = copy_window_scene("planets");
   auto r = run_script(scene, "advance 0\nscreenshot with.png\nkey u\nadvance 0\nscreenshot hidden.png\nquit\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("panel off"), std::string::npos) << r.out;
   r = run_script(scene, "advance 0\nscreenshot none.png\nquit\n", {"--no-ui"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const cg::Image with = shot("with.png"), hidden = shot("hidden.png"), none = shot("none.png");
+  // A window of the view's size, without the panel.
+  r = run_script(scene, "advance 0\nscreenshot view.png\nquit\n", {"--no-ui", "--size", "600x500"}, "view.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const cg::Image with = shot("with.png"), hidden = shot("hidden.png"), none = shot("none.png"), view = shot("view.png");
   ASSERT_EQ(with.width, 900);
 
   const long panel_pixels = (kPanelArea.x1 - kPanelArea.x0) * (kPanelArea.y1 - kPanelArea.y0);
   EXPECT_GT(differing(with, none, kPanelArea), panel_pixels / 2) << "the panel covers its column";
-  EXPECT_EQ(differing(with, none, kSceneArea), 0) << "and nothing beside it";
+  EXPECT_EQ(cg::test::golden_diff(cg::test::cut(with, kSceneArea), view).differing_pixels, 0)
+      << "beside it, the view shows the scene as a window of the view's size does";
   EXPECT_EQ(cg::test::golden_diff(hidden, none).differing_pixels, 0) << "u hides it completely";
 }
 
@@ -33,19 +37,21 @@ TEST_F(Panel, clicking_a_toggle_changes_the_picture_as_its_key_does) {
   const std::string scene = copy_window_scene("planets");
   auto r = run_script(scene, "advance 0\nscreenshot before.png\nclick-panel wireframe\nscreenshot after.png\nquit\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_script(scene, "key m\nadvance 0\nscreenshot keyed.png\nquit\n", {"--no-ui"});
+  r = run_script(scene, "key m\nadvance 0\nscreenshot keyed.png\nquit\n", {"--no-ui", "--size", "600x500"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const cg::Image before = shot("before.png"), after = shot("after.png"), keyed = shot("keyed.png");
   EXPECT_GT(differing(before, after, kSceneArea), 2000) << "filled spheres became wireframes";
-  EXPECT_EQ(differing(after, keyed, kSceneArea), 0) << "the checkbox does what the m key does";
+  EXPECT_EQ(cg::test::golden_diff(cg::test::cut(after, kSceneArea), keyed).differing_pixels, 0)
+      << "the checkbox does what the m key does";
   EXPECT_EQ(cg::test::check_golden("window_panel_wireframe", cg::test::cut(after, kSceneArea)), "");
 }
 
 TEST_F(Panel, clicking_a_camera_and_dragging_its_fov_reach_the_viewer) {
   const std::string scene = copy_window_scene("planets");
-  // The orbit camera without a jump, then the field-of-view slider dragged to its far left.
+  // The orbit camera without a jump, then the field-of-view slider dragged to its far left (the
+  // Time section folded first, so that the View section's camera row is in the window).
   const auto r = run_script(scene,
-                            "advance 0\nscreenshot before.png\nclick-panel orbit\nscreenshot orbit.png\n"
+                            "advance 0\nclick-panel Time\nscreenshot before.png\nclick-panel orbit\nscreenshot orbit.png\n"
                             "click-panel field of view\nscreenshot fov.png\nquit\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("camera: orbit"), std::string::npos) << r.out;

@@ -43,9 +43,13 @@ struct Area {
   int x0, y0, x1, y1;
 };
 
-// The panel's column (it is drawn at x 8 .. 348) and the scene right of it, for 900 x 500 windows.
-inline constexpr Area kPanelArea{0, 0, 350, 500};
-inline constexpr Area kSceneArea{352, 0, 900, 500};
+// For 900 x 500 windows: the panel's column (view::kDefaultPanelWidth wide, at the left edge)
+// and the 3D view beside it, whose middle is where the scene's look-at point and a followed
+// selection are drawn.
+inline constexpr int kPanelWidth = 300;
+inline constexpr Area kPanelArea{0, 0, kPanelWidth, 500};
+inline constexpr Area kSceneArea{kPanelWidth, 0, 900, 500};
+inline constexpr double kViewCentreX = (kPanelWidth + 900) / 2.0, kViewCentreY = 250.0;
 
 inline Image cut(const Image& image, const Area& a) { return crop(image, a.x0, a.y0, a.x1 - a.x0, a.y1 - a.y0); }
 

@@ -1,0 +1,84 @@
+// The panel's window: where it sits (view::lay_out_panel), its width as the user drags it, and
+// the narrow window's strip. The sections themselves are in panel.cpp.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "ui/panel.hpp"
+
+namespace cg::ui {
+
+namespace {
+
+constexpr const char* kTitle = "Viewer (u hides this panel)";
+// Placed and sized by the layout every frame; never moved, collapsed or saved by ImGui, and never
+// raised over the status strip.
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                         ImGuiWindowFlags_NoSavedSettings |
+                                         ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+}  // namespace
+
+view::PanelLayout Panel::layout(int window_width, int window_height, bool shown) const {
+  return view::lay_out_panel(window_width, window_height, shown, width_);
+}
+
+void Panel::strip(const view::PanelLayout& layout) {
+  const view::ViewRect& r = layout.panel;
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(r.x), static_cast<float>(r.y)), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(r.width), static_cast<float>(r.height)), ImGuiCond_Always);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4.0f, 4.0f));
+  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4.0f, 1.0f));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));  // exactly the strip, not ImGui's 32 px
+  ImGui::Begin("##strip", nullptr, kPanelFlags | ImGuiWindowFlags_NoDecoration);
+  if (ImGui::SmallButton(unfolded_ ? "panel <<" : "panel >>")) unfolded_ = !unfolded_;
+  remember("panel");
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", unfolded_ ? "(fold it to see the whole view)" : "(the window is narrow: u hides it)");
+  ImGui::End();
+  ImGui::PopStyleVar(3);
+}
+
+void Panel::draw(PanelInput& in) {
+  controls_.clear();
+  if (!(in.viewer.selection() == shown_selection_)) {
+    shown_selection_ = in.viewer.selection();
+    reveal_ = !shown_selection_.empty();
+  }
+  const ImGuiIO& io = ImGui::GetIO();
+  const int window_width = static_cast<int>(io.DisplaySize.x), window_height = static_cast<int>(io.DisplaySize.y);
+  const view::PanelLayout at = layout(window_width, window_height, true);
+  bool open = true;
+  if (at.mode == view::PanelMode::kDocked) {
+    const auto h = static_cast<float>(window_height);
+    ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(static_cast<float>(at.panel_width), h), ImGuiCond_Always);
+    // Only the width can be dragged, within what leaves the view its minimum.
+    ImGui::SetNextWindowSizeConstraints(ImVec2(static_cast<float>(view::kMinPanelWidth), h),
+                                        ImVec2(static_cast<float>(view::max_panel_width(window_width)), h));
+    const bool visible = ImGui::Begin(kTitle, &open, kPanelFlags);
+    width_ = static_cast<int>(std::lround(ImGui::GetWindowWidth()));  // this frame's drag included
+    if (visible) sections(in);
+    ImGui::End();
+  } else {
+    strip(at);
+    if (unfolded_) {
+      const view::ViewRect& below = at.view;
+      ImGui::SetNextWindowPos(ImVec2(0.0f, static_cast<float>(below.y)), ImGuiCond_Always);
+      ImGui::SetNextWindowSize(ImVec2(static_cast<float>(at.panel_width), static_cast<float>(below.height)),
+                               ImGuiCond_Always);
+      if (ImGui::Begin(kTitle, &open, kPanelFlags | ImGuiWindowFlags_NoResize)) sections(in);
+      ImGui::End();
+    }
+  }
+  if (!open) {
+    in.viewer.set_panel_visible(false);
+    std::puts("panel off (u shows it again)");
+  }
+  shown_ = controls_;
+  reveal_ = false;
+}
+
+}  // namespace cg::ui
