@@ -137,7 +137,10 @@ TEST_F(LiveReload, a_broken_edit_keeps_the_last_good_scene_and_shows_the_error_u
   EXPECT_NE(r.out.find("reloaded scene.xml"), std::string::npos) << "the good save after it: " << r.out;
 
   const cg::Image before = shot("good.png"), broken = shot("broken.png"), fixed = shot("fixed.png");
-  EXPECT_EQ(differing(before, broken, kSceneArea), 0) << "the last good scene stays on screen";
+  // Below the red strip that now lies across the view's top (PanelLayout's tests look at it).
+  const cg::test::Area below_strip{kSceneArea.x0, 40, kSceneArea.x1, kSceneArea.y1};
+  EXPECT_EQ(differing(before, broken, below_strip), 0) << "the last good scene stays on screen";
+  EXPECT_GT(differing(before, broken, {kSceneArea.x0, 0, kSceneArea.x1, 16}), 3000) << "under the strip";
   EXPECT_GT(error_coloured(broken), 30) << "the panel shows the error";
   EXPECT_LT(error_coloured(before), 5);
   EXPECT_LT(error_coloured(fixed), 5) << "the error goes with the next good save";
