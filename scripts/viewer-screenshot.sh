@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Takes the picture of the viewer window that the README and docs/engine.md show: the solar
-# system demo in a real GLUT window under Xvfb, with the panel, Jupiter's group selected from the
-# panel's tree and followed by the orbit camera. Writes docs/figures/solar-viewer.png.
+# system demo in a real GLUT window under Xvfb, with the panel (its edge dragged from 300 to 360
+# pixels) and the 3D view beside it, Jupiter's group selected from the panel's tree, followed by
+# the orbit camera, and the time scrubber zoomed to its period. Writes docs/figures/solar-viewer.png.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build}
@@ -10,8 +11,11 @@ script=$(mktemp)
 trap 'rm -f "$script"' EXIT
 cat >"$script" <<SCRIPT
 advance 6
+drag 300 400 360 400
+advance 0
 click-panel group 13
 key o
+click-panel selection's period
 move 800 300
 advance 0
 wheel -4

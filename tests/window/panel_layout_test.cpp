@@ -48,6 +48,8 @@ struct WindowCase {
   Area panel;
 };
 
+void PrintTo(const WindowCase& c, std::ostream* os) { *os << c.width << "x" << c.height; }
+
 class SphereSeenWhole : public cg::test::WindowSession, public ::testing::WithParamInterface<WindowCase> {};
 
 TEST_P(SphereSeenWhole, with_the_panel_shown) {
@@ -127,6 +129,17 @@ TEST_F(PanelLayout, dragging_the_panel_edge_widens_it_and_narrows_the_view) {
   EXPECT_EQ(cg::test::golden_diff(cg::test::cut(wide, {400, 0, 900, 500}), shot("alone.png")).differing_pixels, 0)
       << "the panel's edge moved 100 pixels right and the view with it";
   EXPECT_EQ(cg::test::golden_diff(wide, again).differing_pixels, 0) << "hidden and shown again, the width is kept";
+}
+
+TEST_F(PanelLayout, the_p_key_saves_the_view_alone) {
+  const std::string scene = copy_window_scene("planets");
+  const auto r = run_script(scene, "advance 0\nkey p\nadvance 0\nscreenshot window.png\nquit\n");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote screenshot-000.png (the 3D view, 600x500; t=0 s)"), std::string::npos) << r.out;
+  const cg::Image view = shot("screenshot-000.png"), window = shot("window.png");
+  ASSERT_EQ(view.width, 600);
+  EXPECT_EQ(cg::test::golden_diff(view, cg::test::cut(window, cg::test::kSceneArea)).differing_pixels, 0)
+      << "the view's pixels, not the panel's";
 }
 
 long strip_red(const cg::Image& image, const Area& a) {
