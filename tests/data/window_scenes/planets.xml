@@ -1,6 +1,6 @@
 <world>
-    <!-- The window tests' scene: a red sun at the origin and a blue planet circling it, seen so
-         that both stay right of the panel (which covers the window's left 350 pixels). -->
+    <!-- The window tests' scene: a red sun at the origin and a blue planet circling it, in a
+         900x500 window: the panel is the left 300 pixels, the view the 600x500 beside it. -->
     <window width="900" height="500" />
     <camera>
         <position x="0" y="9" z="12" />
