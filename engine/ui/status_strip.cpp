@@ -10,10 +10,12 @@ const ImVec4 kRecoveredColour(0.10f, 0.45f, 0.15f, 1.0f);
 }  // namespace
 
 bool StatusStrip::update(const std::string& error, double now) {
-  if (!error_.empty() && error.empty()) recovered_at_ = now;
+  if (!error_.empty() && error.empty()) recovered_at_ = now, recovered_frames_ = kRecoveredFrames;
   error_ = error;
   now_ = now;
-  return !error_.empty() || now_ - recovered_at_ < kRecoveredSeconds;
+  const bool recovered = recovered_frames_ > 0 || now_ - recovered_at_ < kRecoveredSeconds;
+  if (recovered_frames_ > 0) --recovered_frames_;
+  return !error_.empty() || recovered;
 }
 
 void StatusStrip::draw(const view::ViewRect& view) const {

@@ -1,7 +1,8 @@
 #pragma once
 // A strip across the top of the 3D view that says how the live reload stands, the panel shown or
 // not: red with `file:line: message` while the files on disk do not load, then green `reloaded`
-// for kRecoveredSeconds once they load again.
+// for kRecoveredSeconds once they load again (and for at least kRecoveredFrames frames, so that
+// the notice is drawn however slow the frames are).
 //
 // Contract: update() once a frame; when it says so, draw() between ImGuiLayer::begin_frame() and
 // end_frame() (after the panel, so the strip lies over it where they meet).
@@ -12,6 +13,7 @@
 namespace cg::ui {
 
 inline constexpr double kRecoveredSeconds = 2.0;
+inline constexpr int kRecoveredFrames = 3;
 
 class StatusStrip {
  public:
@@ -24,6 +26,7 @@ class StatusStrip {
   std::string error_;
   double recovered_at_ = -1e300;  // when the last failing reload was followed by a good one
   double now_ = 0.0;
+  int recovered_frames_ = 0;  // frames still to show `reloaded` whatever the clock says
 };
 
 }  // namespace cg::ui

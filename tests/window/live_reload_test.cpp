@@ -145,6 +145,13 @@ TEST_F(LiveReload, a_broken_edit_keeps_the_last_good_scene_and_shows_the_error_u
   EXPECT_LT(error_coloured(before), 5);
   EXPECT_LT(error_coloured(fixed), 5) << "the error goes with the next good save";
   EXPECT_GT(differing(before, fixed, kSceneArea), 500) << "and the fixed file shows";
+  long green = 0;  // ui::StatusStrip's `reloaded` strip across the view's top, the frame after
+  for (int y = 0; y < 16; ++y)
+    for (int x = kSceneArea.x0; x < kSceneArea.x1; ++x) {
+      const std::uint8_t* p = &fixed.pixels[(static_cast<std::size_t>(y) * fixed.width + x) * 4];
+      green += p[0] < 40 && p[1] > 95 && p[1] < 135 && p[2] < 60;
+    }
+  EXPECT_GT(green, 3000) << "reloaded shows for a moment";
 }
 
 }  // namespace
