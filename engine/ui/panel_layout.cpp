@@ -59,7 +59,10 @@ void Panel::draw(PanelInput& in) {
     ImGui::SetNextWindowSizeConstraints(ImVec2(static_cast<float>(view::kMinPanelWidth), h),
                                         ImVec2(static_cast<float>(view::max_panel_width(window_width)), h));
     const bool visible = ImGui::Begin(kTitle, &open, kPanelFlags);
-    width_ = static_cast<int>(std::lround(ImGui::GetWindowWidth()));  // this frame's drag included
+    // A width other than the one set is the user's drag this frame; a width only clamped by a
+    // small window is not stored, so the user's comes back when the window grows again.
+    const int now = static_cast<int>(std::lround(ImGui::GetWindowWidth()));
+    if (now != at.panel_width) width_ = now;
     if (visible) sections(in);
     ImGui::End();
   } else {

@@ -115,12 +115,13 @@ TEST_F(PanelLayout, its_last_section_is_off_screen_before_scrolling) {
 
 TEST_F(PanelLayout, dragging_the_panel_edge_widens_it_and_narrows_the_view) {
   const std::string scene = copy_window_scene("planets");
-  // The column's right edge is at x 300; dragged 100 px right, then the panel hidden and shown:
-  // the width stays.
+  // The column's right edge is at x 300; dragged 100 px right, then the panel hidden and shown,
+  // and the window made narrower and wide again: the width stays.
   const auto r = run_script(scene,
                             "advance 0\nmove 300 250\nadvance 0\ndrag 300 250 400 250\nadvance 0\nadvance 0\n"
                             "screenshot wide.png\nkey u\nadvance 0\nkey u\nadvance 0\nadvance 0\n"
-                            "screenshot again.png\nquit\n");
+                            "screenshot again.png\nresize 620 500\nadvance 0\nadvance 0\nresize 900 500\n"
+                            "advance 0\nadvance 0\nscreenshot regrown.png\nquit\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const cg::Image wide = shot("wide.png"), again = shot("again.png");
   // The view is now the 500 pixels right of x 400: what a 500 x 500 window shows.
@@ -129,6 +130,8 @@ TEST_F(PanelLayout, dragging_the_panel_edge_widens_it_and_narrows_the_view) {
   EXPECT_EQ(cg::test::golden_diff(cg::test::cut(wide, {400, 0, 900, 500}), shot("alone.png")).differing_pixels, 0)
       << "the panel's edge moved 100 pixels right and the view with it";
   EXPECT_EQ(cg::test::golden_diff(wide, again).differing_pixels, 0) << "hidden and shown again, the width is kept";
+  EXPECT_EQ(cg::test::golden_diff(wide, shot("regrown.png")).differing_pixels, 0)
+      << "a window too small for it clamps the width for a while; grown again, the user's width is back";
 }
 
 TEST_F(PanelLayout, the_p_key_saves_the_view_alone) {
