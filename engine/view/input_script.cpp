@@ -107,11 +107,14 @@ void drag_steps(const ScriptLine& l, Steps& steps) {
   l.need(4, "x0 y0 x1 y1");
   const int x0 = l.integer(0), y0 = l.integer(1), x1 = l.integer(2), y1 = l.integer(3);
   // The pointer gets there first, a frame before the button goes down, as a hand's does: the
-  // panel decides whether it keeps a press from where the pointer was at the last frame.
+  // panel decides whether it keeps a press from where the pointer was at the last frame. A
+  // frame between each step, so the panel sees the press where it was (its edge, a slider).
   steps.push_back(event_step(InputEvent::mouse_move(x0, y0), l.line));
   steps.push_back(frame_step(l.line));
   steps.push_back(event_step(InputEvent::mouse_button(MouseButton::kLeft, true, x0, y0), l.line));
+  steps.push_back(frame_step(l.line));
   steps.push_back(event_step(InputEvent::mouse_move(x1, y1), l.line));
+  steps.push_back(frame_step(l.line));
   steps.push_back(event_step(InputEvent::mouse_button(MouseButton::kLeft, false, x1, y1), l.line));
 }
 
