@@ -337,16 +337,16 @@ void OutputFile::put_uint(std::uint64_t value) {
   used_ = static_cast<std::size_t>(res.ptr - buffer_.data());
 }
 
-void OutputFile::complete() {
-  if (complete_) return;
+bool OutputFile::finish_writing(bool may_take_final_name) {
+  if (complete_) return false;
   if (fd_ < 0) fail(path_, "write failed: the output was already closed");
   flush();
   int error = write_errno_;
   if (unnamed_) {
     error = close_keeping_open(error);
-    if (error == 0 && name_unnamed_as_final()) return;
-    // The final name is taken: the file gets a temporary name now, complete; the moment between
-    // this and the rename is the only one in which a SIGKILL leaves a temporary behind.
+    if (error == 0 && may_take_final_name && name_unnamed_as_final()) return true;
+    // The file gets a temporary name now, complete; the moment between this and the rename is
+    // the only one in which a SIGKILL leaves a temporary behind.
     if (error == 0) error = create_named_temporary(0);
   }
   if (fd_ >= 0 && ::close(fd_) != 0 && error == 0) error = errno;
@@ -356,10 +356,13 @@ void OutputFile::complete() {
     fail(path_, "write failed: " + reason(error));
   }
   complete_ = true;
+  return false;
 }
 
+void OutputFile::complete() { finish_writing(false); }
+
 void OutputFile::commit() {
-  complete();
+  if (finish_writing(true)) return;  // named in place whole: nothing was there to replace
   int error = 0;
   if (!in_place_ && temporary_removed(cleanup_slot_)) error = EINTR;
   if (error != 0) {

@@ -55,7 +55,8 @@ std::vector<Command> make_table() {
        "speed"},
       {"`v`", "clock forwards / backwards", {key('v', Action::kReverse)}, "backwards"},
       {"`p`",
-       "save `screenshot-NNN.png` in the working folder (the window as shown, panel included)",
+       "save `screenshot-NNN.png` in the working folder: the 3D view alone, at the view's size (not "
+       "the panel; the terminal says so)",
        {key('p', Action::kScreenshot)}},
       {"`u`", "the panel on / off", {key('u', Action::kPanel)}},
       {"left click", "select the model under the cursor (on empty space: clear the selection)", {}},

@@ -77,6 +77,9 @@ class OutputFile {
   // Closes the unnamed file's descriptor, reporting its error (or `error`, when already failed),
   // and keeps the file open through a duplicate in fd_ (-1 after an error). Returns the errno.
   int close_keeping_open(int error);
+  // What complete() does; with `may_take_final_name` (commit(), never a set's complete()) an
+  // unnamed file whose final name is free is linked under it at once, and true is returned.
+  bool finish_writing(bool may_take_final_name);
   // Links the unnamed file under its final name when that name is free: the file appears whole,
   // with no temporary name ever; true when done (the output is then closed).
   bool name_unnamed_as_final();
