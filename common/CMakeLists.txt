@@ -9,6 +9,9 @@ add_library(cg_common STATIC
   src/model_write.cpp
   src/model_read.cpp
   src/obj_read.cpp
+  src/layout_scan.cpp
+  src/layout_fit.cpp
+  src/layout_read.cpp
   src/patch.cpp
   src/catmull_rom.cpp
   src/image.cpp

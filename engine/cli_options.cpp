@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cg/gltf_mesh_file.hpp"
+#include "cg/model_io.hpp"
 #include "cg/text.hpp"
 #include "output/output_names.hpp"
 #include "platform/headless_context.hpp"
@@ -70,7 +71,10 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
     else if (a == "--script") o.script = value();
     else if (a == "--no-ui") o.ui = false;
     else if (a == "--export") o.export_path = value();
-    else if (a == "--export-cycle") o.export_cycle = parse_number(a, value(), 0.001, 1e6), wants_cycle = true;
+    else if (a == "--model-layout") {
+      o.model_layout = value();
+      if (const std::optional<std::string> bad = model_layout_error(o.model_layout)) throw ArgumentError("--model-layout: " + *bad);
+    } else if (a == "--export-cycle") o.export_cycle = parse_number(a, value(), 0.001, 1e6), wants_cycle = true;
     else if (a.size() > 1 && a[0] == '-') throw ArgumentError("unknown option " + shown_name(a));
     else if (o.scene_file.empty()) o.scene_file = a;
     else throw ArgumentError("only one scene file, got " + quoted(o.scene_file) + " and " + quoted(a));
@@ -90,6 +94,12 @@ EngineOptions parse_engine_options(const std::vector<std::string>& args) {
   if (!o.headless && (wants_frames || wants_fps))
     throw ArgumentError("--frames and --fps are for --headless");
   return o;
+}
+
+scene::LoadOptions load_options(const EngineOptions& options) {
+  scene::LoadOptions load;
+  load.model_layout = options.model_layout;
+  return load;
 }
 
 std::string frame_path(const std::string& output, int index, int count) {
@@ -126,6 +136,10 @@ std::string engine_usage() {
          "                    needed): nodes, meshes, materials, textures, lights, camera and\n"
          "                    the animation over the scene's common cycle (docs/formats.md)\n"
          "  --export-cycle S  the exported animation's length in seconds (default: the common cycle)\n"
+         "  --model-layout NAME  read every model file (but ours, with its #cg3d header) in the\n"
+         "                    layout NAME instead of telling it by content (docs/formats.md):\n" +
+         model_layout_help() +
+         "                    (an indexed layout takes -0based or -1based: nv-nt-1based)\n"
          "  --help, --version\n";
 }
 

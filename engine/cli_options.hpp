@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "render/options.hpp"
+#include "scene/scene.hpp"
 
 namespace cg::engine {
 
@@ -39,7 +40,14 @@ struct EngineOptions {
   // frames too). --export-cycle S: the animation's length (0: the scene's common cycle).
   std::string export_path;
   double export_cycle = 0.0;
+
+  // --model-layout NAME: the layout of every model file in another group's layout (skips telling
+  // it by content; a file with our #cg3d header is still ours). Empty: told by content.
+  std::string model_layout;
 };
+
+// What loading the scene takes from the command line.
+scene::LoadOptions load_options(const EngineOptions& options);
 
 class ArgumentError : public std::runtime_error {
  public:

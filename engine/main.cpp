@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
-    cg::scene::Scene scene = cg::scene::load_scene(options.scene_file);
+    cg::scene::Scene scene = cg::scene::load_scene(options.scene_file, load_options(options));
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", cg::message_line(w).c_str());
     check_frame_outputs(scene, options);
     if (!options.export_path.empty()) {

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,8 @@ using cg::generator::Command;
 constexpr double kMaxOutputBytes = 4.0 * (1ull << 30);
 
 void print_usage(std::FILE* to) {
-  std::fprintf(to, "usage: generator [--indexed] <primitive> <arguments...> <output file>\n\n");
+  std::fprintf(to, "usage: generator [--indexed] <primitive> <arguments...> <output file>\n");
+  std::fprintf(to, "       generator [--indexed] [--layout NAME] convert <model file> <output file>\n\n");
   std::fprintf(to, "primitives:\n");
   for (const Command& c : cg::generator::commands()) {
     std::string line = "  " + c.names[0];
@@ -42,7 +44,10 @@ void print_usage(std::FILE* to) {
                "  the project's .3d text format (a triangle list). --indexed writes the indexed\n"
                "  form (shared vertices + indices) to <file>.indexed; patch output is always\n"
                "  indexed. Formats: docs/formats.md.\n"
-               "options: --indexed, --help, --version\n"
+               "convert: reads a model file in any layout the engine reads (ours, OBJ, and the\n"
+               "  layouts other groups' generators write, told by content or named with --layout)\n"
+               "  and writes it as the output file's name says. Layouts: docs/formats.md.\n"
+               "options: --indexed, --layout NAME, --help, --version\n"
                "example: generator sphere 1 10 10 sphere_1_10_10.3d\n");
 }
 
@@ -56,13 +61,78 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// The output's format from its name (".indexed" added where the indexed form is asked for
+// without it), after checking that the name can be written.
+cg::ModelFormat output_format(std::string& out, bool indexed) {
+  cg::check_output_path(out);
+  const cg::ModelFormat format = cg::format_for_path(out, indexed);
+  if (format == cg::ModelFormat::kIndexed && !ends_with(out, ".indexed")) out += ".indexed";
+  return format;
+}
+
+void print_written(const std::string& out, const cg::Mesh& mesh, cg::ModelFormat format, std::uint64_t bytes) {
+  const std::uint64_t vertices = format == cg::ModelFormat::kTriangles && mesh.indexed()
+                                     ? mesh.indices.size()
+                                     : mesh.vertices.size();
+  std::printf("wrote %s: %llu vertices, %llu triangles (%s, %s)\n", cg::shown_path(out).c_str(),
+              static_cast<unsigned long long>(vertices),
+              static_cast<unsigned long long>(mesh.triangle_count()),
+              format == cg::ModelFormat::kObj       ? "OBJ"
+              : format == cg::ModelFormat::kGltf    ? "glTF"
+              : format == cg::ModelFormat::kIndexed ? "indexed"
+                                                    : "triangle list",
+              cg::human_bytes(bytes).c_str());
+}
+
+// Runs `work`, turning what it throws into the exit status: 2 with the usage for a bad argument,
+// 1 for a file that cannot be read or written.
+template <typename Work>
+int reporting_errors(const Work& work) {
+  try {
+    return work();
+  } catch (const ArgumentError& e) {
+    return usage_error(e.what());
+  } catch (const cg::UserError& e) {
+    std::fprintf(stderr, "generator: %s\n", cg::message_line(e.what()).c_str());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "generator: out of memory\n");
+    return 1;
+  }
+}
+
+// generator convert IN OUT: any model file the engine reads as ours, OBJ or glTF. How a file in
+// another group's layout was read goes to stderr, as the engine says it.
+int convert(const std::vector<std::string>& words, bool indexed, const std::string& layout) {
+  if (words.size() != 3)
+    return usage_error("convert takes 2 arguments (convert <model file> <output file>), got " +
+                       std::to_string(words.size() - 1));
+  std::string out = words[2];
+  if (out.empty()) return usage_error("the output file name is empty");
+  return reporting_errors([&] {
+    const cg::ModelFormat format = output_format(out, indexed);
+    const cg::ModelReading read = cg::read_model_file_as(words[1], layout);
+    if (!read.note.empty()) std::fprintf(stderr, "generator: %s\n", cg::message_line(read.note).c_str());
+    if (read.mesh.triangle_count() == 0) throw cg::UserError(cg::SourcePos{words[1], 0}, "the model has no triangles to write");
+    print_written(out, read.mesh, format, cg::write_model_file(out, read.mesh, format));
+    return 0;
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bool indexed = false;
+  std::string layout;
   std::vector<std::string> words;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--layout") {
+      if (i + 1 >= argc) return usage_error("--layout needs a value");
+      layout = argv[++i];
+      if (const std::optional<std::string> bad = cg::model_layout_error(layout)) return usage_error("--layout: " + *bad);
+      continue;
+    }
     if (a == "--help" || a == "-h") {
       print_usage(stdout);
       return 0;
@@ -76,6 +146,8 @@ int main(int argc, char** argv) {
     else words.push_back(a);
   }
   if (words.empty()) return usage_error("missing primitive");
+  if (words[0] == "convert") return convert(words, indexed, layout);
+  if (!layout.empty()) return usage_error("--layout is for convert");
   const Command* command = cg::generator::find_command(words[0]);
   if (!command) return usage_error("unknown primitive " + cg::quoted(words[0]));
   const std::size_t want = command->args.size() + 1;
@@ -89,13 +161,11 @@ int main(int argc, char** argv) {
   std::string out = words.back();
   if (out.empty()) return usage_error("the output file name is empty");
 
-  try {
+  return reporting_errors([&] {
     const cg::generator::Plan plan = command->plan(values);
     // The name as given must be writable before ".indexed" is added to it ("." is a folder, not
     // a file to be called "..indexed"); checked before the work, not after.
-    cg::check_output_path(out);
-    const cg::ModelFormat format = cg::format_for_path(out, indexed || plan.always_indexed);
-    if (format == cg::ModelFormat::kIndexed && !ends_with(out, ".indexed")) out += ".indexed";
+    const cg::ModelFormat format = output_format(out, indexed || plan.always_indexed);
 
     const double vertex_bytes = 80.0, index_bytes = 24.0;
     const double estimate = format == cg::ModelFormat::kTriangles
@@ -111,26 +181,7 @@ int main(int argc, char** argv) {
                                     static_cast<unsigned long long>(plan.triangles));
     const cg::Mesh mesh = plan.build();
     if (show_progress) std::fprintf(stderr, "generator: writing %s...\n", cg::shown_path(out).c_str());
-    const std::uint64_t bytes = cg::write_model_file(out, mesh, format);
-    const std::uint64_t vertices = format == cg::ModelFormat::kTriangles && mesh.indexed()
-                                       ? mesh.indices.size()
-                                       : mesh.vertices.size();
-    std::printf("wrote %s: %llu vertices, %llu triangles (%s, %s)\n", cg::shown_path(out).c_str(),
-                static_cast<unsigned long long>(vertices),
-                static_cast<unsigned long long>(mesh.triangle_count()),
-                format == cg::ModelFormat::kObj       ? "OBJ"
-                : format == cg::ModelFormat::kGltf    ? "glTF"
-                : format == cg::ModelFormat::kIndexed ? "indexed"
-                                                      : "triangle list",
-                cg::human_bytes(bytes).c_str());
+    print_written(out, mesh, format, cg::write_model_file(out, mesh, format));
     return 0;
-  } catch (const ArgumentError& e) {
-    return usage_error(e.what());
-  } catch (const cg::UserError& e) {
-    std::fprintf(stderr, "generator: %s\n", cg::message_line(e.what()).c_str());
-    return 1;
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "generator: out of memory\n");
-    return 1;
-  }
+  });
 }

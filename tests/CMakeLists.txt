@@ -22,7 +22,7 @@ endif()
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(unit_tests ${unit_sources})
 target_link_libraries(unit_tests PRIVATE cg_primitives cg_engine_core cg_test_support GTest::gtest_main)
-target_link_libraries(unit_tests PRIVATE cg_file_watcher)
+target_link_libraries(unit_tests PRIVATE cg_file_watcher cg_test_fixtures)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 target_link_libraries(unit_tests PRIVATE PkgConfig::SPNG)  # png_write_test decodes strictly
 
@@ -40,7 +40,7 @@ target_link_libraries(cli_tests PRIVATE cg_test_fixtures)
 
 # Golden-image tests: render scenes of the project's own through OSMesa and compare with the
 # reviewed PNGs in tests/golden/. Re-bless (after looking at the new images): CG_BLESS=1 ctest -L golden
-add_library(cg_test_fixtures STATIC support/image_compare.cpp support/model_fixtures.cpp
+add_library(cg_test_fixtures STATIC support/image_compare.cpp support/model_fixtures.cpp support/layout_writers.cpp
   support/xvfb.cpp)
 target_link_libraries(cg_test_fixtures PUBLIC cg_test_support cg_primitives cg_common)
 file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)

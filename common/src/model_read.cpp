@@ -2,10 +2,13 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <cmath>
+#include <functional>
 #include <optional>
 
 #include "cg/bulk_memory.hpp"
 #include "cg/model_io.hpp"
+#include "layouts.hpp"
 #include "model_text.hpp"
 
 namespace cg {
@@ -149,44 +152,11 @@ Mesh parse_cg3d(LineReader& r, std::string_view header_line, std::uint64_t text_
   return mesh;
 }
 
-// Legacy: an optional first line with the vertex count, then `x y z` (or `x y z nx ny nz u v`)
-// per line, three lines a triangle.
-Mesh parse_legacy(LineReader& r, std::string_view first) {
-  Mesh mesh;
-  std::optional<long long> declared;
-  std::string_view f[9];
-  std::string_view line = first;
-  bool have_line = true;
-  if (split_fields(line, f, 8) == 1) {
-    declared = parse_int(f[0]);
-    if (!declared || *declared < 0)
-      r.fail("expected a vertex count or \"x y z\", got " + quoted(trim(line)));
-    have_line = r.next(line);
-  }
-  int width = 0;
-  while (have_line) {
-    const int n = split_fields(line, f, 8);
-    if (n != 3 && n != 8)
-      r.fail("expected \"x y z\" (or x y z nx ny nz u v), got " + quoted(trim(line)));
-    if (width == 0) width = n;
-    if (n != width) r.fail("every vertex line must have the same " + std::to_string(width) + " numbers");
-    Vertex v;
-    v.position = {field_float(r, f[0]), field_float(r, f[1]), field_float(r, f[2])};
-    if (n == 8) {
-      v.normal = {field_float(r, f[3]), field_float(r, f[4]), field_float(r, f[5])};
-      v.uv = {field_float(r, f[6]), field_float(r, f[7])};
-    }
-    mesh.vertices.push_back(v);
-    have_line = r.next(line);
-  }
-  mesh.attributes = width == 8 ? kAllAttributes : kPosition;
-  if (declared && static_cast<std::size_t>(*declared) != mesh.vertices.size())
-    r.fail("the first line says " + std::to_string(*declared) + " vertices, the file has " +
-           std::to_string(mesh.vertices.size()));
-  if (mesh.vertices.size() % 3 != 0)
-    r.fail("vertex count " + std::to_string(mesh.vertices.size()) +
-           " is not a multiple of 3 (three lines a triangle)");
-  return mesh;
+std::string unknown_layout_message(std::string_view layout) {
+  std::string names;
+  for (const model_layouts::LayoutName& n : model_layouts::layout_names()) names += (names.empty() ? "" : ", ") + std::string(n.name);
+  return "unknown model layout " + quoted(layout) + "; the layouts are " + names +
+         " (an indexed one may end in -0based or -1based)";
 }
 
 bool looks_like_obj(std::string_view line) {
@@ -200,30 +170,161 @@ bool looks_like_obj(std::string_view line) {
   return false;
 }
 
-// Any form, told by its first line. `total_size` is the whole text's size in bytes.
-Mesh parse_lines(LineReader& r, std::uint64_t total_size, const std::string& name) {
+// Where the lines come from: each call gives a reader at the file's first byte (a layout of
+// another group's is read twice: once to fit it, once to parse it).
+using OpenReader = std::function<LineReader&()>;
+
+// How many of the mesh's triangles turn their front (counter-clockwise) side away from the
+// normals the file gives their corners, of those that have an area and normals.
+struct Winding {
+  std::size_t against = 0;
+  std::size_t judged = 0;
+};
+Winding winding_against_normals(const Mesh& mesh) {
+  Winding w;
+  if (!(mesh.attributes & kNormal)) return w;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const Vertex &a = mesh.corner(t, 0), &b = mesh.corner(t, 1), &c = mesh.corner(t, 2);
+    const glm::vec3 face = glm::cross(b.position - a.position, c.position - a.position);
+    const float d = glm::dot(face, a.normal + b.normal + c.normal);
+    if (!(d != 0.0f) || !std::isfinite(d)) continue;
+    ++w.judged;
+    if (d < 0.0f) ++w.against;
+  }
+  return w;
+}
+
+std::string reading_note(const std::string& name, const model_layouts::Plan& plan, const Mesh& mesh) {
+  std::string counts = grouped(mesh.vertices.size()) + (mesh.vertices.size() == 1 ? " vertex" : " vertices");
+  if (mesh.indexed())
+    counts += ", " + grouped(mesh.triangle_count()) + (mesh.triangle_count() == 1 ? " triangle" : " triangles") +
+              ", indices counted from " + std::to_string(plan.base);
+  std::string note = "read " + shown_path(name) + " as \"" + model_layouts::describe(plan) + "\" (" + counts + ")";
+  const Winding w = winding_against_normals(mesh);
+  if (w.judged > 0 && 2 * w.against > w.judged)
+    note += "; " + grouped(w.against) + " of its " + grouped(w.judged) +
+            " triangles wind clockwise seen from the side their normals face, so culling hides them "
+            "(the file's corners run the other way round from OpenGL's front faces)";
+  return note;
+}
+
+// False when `read` took a block of normals and one of them is not of unit length (within 1 %).
+bool unit_normal_block(const std::pair<model_layouts::Plan, Mesh>& read) {
+  if (!read.first.normal_block) return true;
+  return std::all_of(read.second.vertices.begin(), read.second.vertices.end(),
+                     [](const Vertex& v) { return std::abs(glm::length(v.normal) - 1.0f) <= 0.01f; });
+}
+
+// A file in another group's layout (layouts.hpp): scanned, fitted, then parsed as the one layout
+// that fits. Two that fit the same bytes are refused, naming both.
+ModelReading read_other_layout(const OpenReader& open, const std::string& name,
+                               const std::optional<model_layouts::LayoutChoice>& choice, std::string_view layout) {
+  namespace ml = model_layouts;
+  std::vector<ml::Plan> plans;
+  ml::Miss miss;
+  {
+    LineReader& r = open();  // from the start again: the caller's reader is replaced
+    r.skip_bom();
+    std::string_view line;
+    r.next(line);
+    plans = ml::fit_layouts(ml::scan_shape(r, line), choice, miss);
+  }
+  if (plans.empty()) {
+    const std::string reason = miss.reason.empty() ? "its lines are not laid out as any layout this reader knows" : miss.reason;
+    if (choice) throw UserError(SourcePos{name, miss.line}, "not in layout " + quoted(layout) + ": " + reason);
+    throw UserError(SourcePos{name, miss.line},
+                    "not ours, not OBJ, and no other layout fits: " + reason + " (docs/formats.md lists the layouts)");
+  }
+  std::vector<std::pair<ml::Plan, Mesh>> read;
+  std::optional<UserError> first_error;
+  for (ml::Plan& plan : plans) {
+    try {
+      LineReader& r = open();
+      r.skip_bom();
+      Mesh mesh = ml::read_layout(r, plan);
+      read.emplace_back(plan, std::move(mesh));
+    } catch (const UserError& e) {
+      if (plans.size() == 1) throw;
+      if (!first_error) first_error = e;
+    }
+  }
+  if (read.empty()) throw *first_error;
+  // Lines read as a block of normals that are not unit vectors were something else (index triples,
+  // most likely): where another reading fits, that one is meant.
+  if (read.size() > 1 && std::any_of(read.begin(), read.end(), [](const auto& r) { return unit_normal_block(r); }))
+    std::erase_if(read, [](const auto& r) { return !unit_normal_block(r); });
+  if (read.size() > 1) {
+    std::string list;
+    for (const auto& [plan, mesh] : read)
+      list += (list.empty() ? "" : "; ") + std::string("\"") + ml::describe(plan) + "\" (layout=\"" + ml::name_of(plan) + "\")";
+    throw UserError(SourcePos{name, 0}, "the file reads as " + std::to_string(read.size()) +
+                                            " layouts: " + list + ". Name one: <model file=\"...\" layout=\"NAME\"/> or engine --model-layout NAME");
+  }
+  ModelReading out{std::move(read.front().second), {}};
+  out.note = reading_note(name, read.front().first, out.mesh);
+  return out;
+}
+
+// Any form: ours (#cg3d header) and OBJ by their first line, everything else by the whole
+// file's shape (layouts.hpp). `layout` is a name from model_layout_names(), or empty.
+// `total_size` (the whole text's bytes) is known once `open` has been called.
+ModelReading parse_lines(const OpenReader& open, const std::uint64_t& total_size, const std::string& name,
+                         std::string_view layout) {
+  LineReader& r = open();
   r.skip_bom();
   std::string_view first;
   if (!r.next(first)) throw UserError(SourcePos{name, 0}, "model file is empty");
   const std::string_view t = trim(first);
-  if (t.substr(0, kMagic.size()) == kMagic) return parse_cg3d(r, t, total_size);
-  if (looks_like_obj(first)) return parse_obj(r, first);
-  return parse_legacy(r, first);
+  if (t.substr(0, kMagic.size()) == kMagic) return {parse_cg3d(r, t, total_size), {}};
+  if (layout == "ours") r.fail("layout \"ours\" needs the #cg3d header on the first line");
+  if (layout == "obj" || (layout.empty() && looks_like_obj(first))) return {parse_obj(r, first), {}};
+  std::optional<model_layouts::LayoutChoice> choice;
+  if (!layout.empty()) {
+    choice = model_layouts::choice_for_name(layout);
+    if (!choice) throw UserError(SourcePos{name, 0}, unknown_layout_message(layout));
+  }
+  return read_other_layout(open, name, choice, layout);
 }
 
 }  // namespace
 
-Mesh parse_model(std::string_view text, const std::string& name) {
-  if (text.find('\0') != std::string_view::npos)
-    throw UserError(SourcePos{name, 0}, "not a text model file (contains NUL bytes)");
-  LineReader r(text, name);
-  return parse_lines(r, text.size(), name);
+std::string model_layout_help() {
+  std::string out;
+  for (const model_layouts::LayoutName& n : model_layouts::layout_names())
+    out += "  " + std::string(n.name) + std::string(n.name.size() < 16 ? 16 - n.name.size() : 1, ' ') +
+           std::string(n.meaning) + "\n";
+  return out;
 }
 
+std::optional<std::string> model_layout_error(std::string_view layout) {
+  if (layout == "ours" || layout == "obj" || model_layouts::choice_for_name(layout)) return std::nullopt;
+  return unknown_layout_message(layout);
+}
+
+ModelReading parse_model_as(std::string_view text, const std::string& name, std::string_view layout) {
+  if (text.find('\0') != std::string_view::npos) throw UserError(SourcePos{name, 0}, std::string(model_text::kBinaryRefused));
+  std::optional<LineReader> reader;
+  const std::uint64_t size = text.size();
+  return parse_lines([&]() -> LineReader& { return reader.emplace(text, name); }, size, name, layout);
+}
+
+ModelReading read_model_file_as(const std::string& path, std::string_view layout, std::size_t block_bytes) {
+  std::optional<InputFile> file;
+  std::optional<LineReader> reader;
+  std::uint64_t size = 0;
+  const OpenReader open = [&]() -> LineReader& {
+    reader.reset();
+    file.emplace(path, "model file");
+    size = file->size();
+    return reader.emplace(*file, path, block_bytes);
+  };
+  return parse_lines(open, size, path, layout);
+}
+
+Mesh parse_model(std::string_view text, const std::string& name) { return parse_model_as(text, name, {}).mesh; }
+
 Mesh read_model_file(const std::string& path, std::size_t block_bytes) {
-  InputFile file(path, "model file");
-  LineReader r(file, path, block_bytes);
-  return parse_lines(r, file.size(), path);
+  return read_model_file_as(path, {}, block_bytes).mesh;
 }
 
 }  // namespace cg

@@ -18,6 +18,13 @@ inline constexpr int kFormatVersion = 1;
 // the file is something else, and reading on would hold it all in memory.
 inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 
+// What a file with NUL bytes is told: binary, and a headerless binary file of floats cannot be
+// read, because nothing in it says whether a vertex takes 12 bytes (x y z) or 32 (x y z nx ny nz u v).
+inline constexpr std::string_view kBinaryRefused =
+    "not a text model file (contains NUL bytes); a binary file without a header cannot be read: its vertices "
+    "could be 12 bytes (x y z floats) or 32 (x y z nx ny nz u v), and nothing in it says which; write it as text "
+    "(any layout of docs/formats.md)";
+
 // Splits text into lines, tracking the line number. Reads either text already in memory or a file
 // in blocks of `block` bytes (so reading a model never holds its whole text: peak memory stays
 // near the mesh's). A line returned by next() stays valid until the following call.
@@ -86,7 +93,7 @@ class LineReader {
     if (buffer_.size() < rest + block_) buffer_.resize(rest + block_);
     const std::size_t got = file_->read(buffer_.data() + rest, block_);
     if (std::memchr(buffer_.data() + rest, '\0', got))
-      throw UserError(SourcePos{name_, 0}, "not a text model file (contains NUL bytes)");
+      throw UserError(SourcePos{name_, 0}, std::string(kBinaryRefused));
     size_ += got;
     data_ = buffer_.data();
     return got > 0;

@@ -289,7 +289,7 @@ int run_window(scene::Scene& scene, const EngineOptions& options, int argc, char
   }
   state.viewer = std::make_unique<view::Viewer>(scene.camera, render_options, options.time, width, height);
   state.viewer->set_panel_visible(options.ui);
-  state.live = std::make_unique<platform::LiveScene>(std::move(scene));
+  state.live = std::make_unique<platform::LiveScene>(std::move(scene), load_options(options));
   state.cycle = view::scene_cycle(state.live->scene());
   state.imgui = std::make_unique<ui::ImGuiLayer>(width, height);
   for (const std::string& w : state.live->renderer().warnings()) std::fprintf(stderr, "%s\n", message_line(w).c_str());

@@ -10,8 +10,9 @@
 
 namespace cg::platform {
 
-LiveScene::LiveScene(scene::Scene&& loaded)
-    : scene_(std::make_unique<scene::Scene>(std::move(loaded))),
+LiveScene::LiveScene(scene::Scene&& loaded, scene::LoadOptions options)
+    : options_(std::move(options)),
+      scene_(std::make_unique<scene::Scene>(std::move(loaded))),
       renderer_(std::make_unique<render::Renderer>(*scene_)),
       animator_(std::make_unique<anim::Animator>(*scene_)) {
   collect_warnings();
@@ -38,7 +39,7 @@ LiveScene::Outcome LiveScene::update(double now_seconds, view::Viewer& viewer) {
 
   std::string error;
   try {
-    auto fresh = std::make_unique<scene::Scene>(scene::load_scene(scene_->file));
+    auto fresh = std::make_unique<scene::Scene>(scene::load_scene(scene_->file, options_));
     auto renderer = std::make_unique<render::Renderer>(*fresh);
     auto animator = std::make_unique<anim::Animator>(*fresh);
     const view::SelectionPath selected = view::path_of(*scene_, viewer.selection());

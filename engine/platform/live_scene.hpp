@@ -21,8 +21,8 @@ namespace cg::platform {
 
 class LiveScene {
  public:
-  // Takes over `loaded`, a scene already loaded from loaded.file.
-  explicit LiveScene(scene::Scene&& loaded);
+  // Takes over `loaded`, a scene already loaded from loaded.file with `options` (a reload uses them too).
+  explicit LiveScene(scene::Scene&& loaded, scene::LoadOptions options = {});
 
   scene::Scene& scene() { return *scene_; }
   const render::Renderer& renderer() const { return *renderer_; }
@@ -46,6 +46,7 @@ class LiveScene {
   void watch_files();
   void collect_warnings();
 
+  scene::LoadOptions options_;
   std::unique_ptr<scene::Scene> scene_;
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<anim::Animator> animator_;

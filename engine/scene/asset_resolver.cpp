@@ -101,10 +101,12 @@ std::size_t AssetResolver::resolve(const std::string& name, const SourcePos& whe
   return index;
 }
 
-std::size_t AssetResolver::mesh(const std::string& name, const SourcePos& where) {
-  return resolve(name, where, true, meshes_, scene_.meshes, [](MeshAsset& asset) {
-    asset.mesh = read_model_file(asset.path);
+std::size_t AssetResolver::mesh(const std::string& name, const SourcePos& where, const std::string& layout) {
+  return resolve(name, where, true, meshes_, scene_.meshes, [&](MeshAsset& asset) {
+    ModelReading read = read_model_file_as(asset.path, layout.empty() ? options_.model_layout : layout);
+    asset.mesh = std::move(read.mesh);
     asset.bounds = bounds_of(asset.mesh);
+    if (!read.note.empty()) scene_.warnings.push_back(where.str() + ": warning: " + read.note);
   });
 }
 
@@ -113,13 +115,14 @@ int AssetResolver::texture(const std::string& name, const SourcePos& where) {
                                   [](TextureAsset& asset) { asset.image = read_image(asset.path); }));
 }
 
-std::vector<AssetResolver::ModelPart> AssetResolver::model_parts(const std::string& name, const SourcePos& where) {
+std::vector<AssetResolver::ModelPart> AssetResolver::model_parts(const std::string& name, const SourcePos& where,
+                                                                 const std::string& layout) {
   if (const auto it = imports_.by_name.find(name); it != imports_.by_name.end()) return imported_[it->second];
   const Found found = find(name, true, where);
   const std::optional<import::Format> format = import::format_for_path(found.path);
   if (!format) {
     ModelPart only;
-    only.mesh = mesh(name, where);
+    only.mesh = mesh(name, where, layout);
     return {only};
   }
   if (const auto it = imports_.by_canonical.find(found.canonical); it != imports_.by_canonical.end()) {

@@ -24,7 +24,9 @@ class AssetResolver {
   // Index into Scene::meshes of the model file named `name` at `where`, reading it the first
   // time. Throws UserError at `where` when no candidate exists (listing every place looked in)
   // or when the file is malformed (its reader's message, prefixed with the model's name).
-  std::size_t mesh(const std::string& name, const SourcePos& where);
+  // `layout` names the file's layout (cg/model_io.hpp; empty: LoadOptions::model_layout, else told
+  // by content); how a file in another group's layout was read becomes a warning at `where`.
+  std::size_t mesh(const std::string& name, const SourcePos& where, const std::string& layout = {});
   // The same for textures (read with cg::read_image).
   int texture(const std::string& name, const SourcePos& where);
 
@@ -39,7 +41,7 @@ class AssetResolver {
     std::optional<Material> material;  // none: the file gives none
     bool colour_given = true;
   };
-  std::vector<ModelPart> model_parts(const std::string& name, const SourcePos& where);
+  std::vector<ModelPart> model_parts(const std::string& name, const SourcePos& where, const std::string& layout = {});
 
  private:
   struct Found {

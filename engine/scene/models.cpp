@@ -1,6 +1,7 @@
 // <model>: its file, texture and material.
 #include <array>
 
+#include "cg/model_io.hpp"
 #include "cg/text.hpp"
 #include "scene/attributes.hpp"
 #include "scene/elements.hpp"
@@ -91,7 +92,9 @@ void read_model(const tinyxml2::XMLElement& e, const LoadContext& ctx, AssetReso
   Model model;
   model.where = ctx.at(e);
   model.file = a.required_text({"file"});
-  const std::vector<AssetResolver::ModelPart> parts = assets.model_parts(model.file, model.where);
+  const std::string layout = a.text({"layout"}).value_or("");
+  if (const std::optional<std::string> bad = model_layout_error(layout); bad && !layout.empty()) ctx.fail(e, *bad);
+  const std::vector<AssetResolver::ModelPart> parts = assets.model_parts(model.file, model.where, layout);
   model.mesh = parts.front().mesh;
   if (const std::optional<std::string> texture = a.text({"texture"}))
     model.texture = assets.texture(*texture, model.where);

@@ -132,6 +132,9 @@ struct LoadOptions {
   // false: model and texture files are only resolved (must exist), not read; meshes hold empty
   // meshes. For tools and tests that look at structure only.
   bool read_assets = true;
+  // The layout of every model file told by content (ours and OBJ with their headers excepted):
+  // a name from cg::model_layout_help(); empty: told by content. A <model layout="..."> wins.
+  std::string model_layout{};
 };
 
 // The largest scene file read: far beyond any scene a person or a script writes (the 10 000-group

@@ -218,7 +218,7 @@ TEST(ModelIo, legacy_with_eight_numbers_reads_normals_and_uv) {
 }
 
 TEST(ModelIo, legacy_errors_name_the_line) {
-  EXPECT_NE(parse_error("6\n0 0 0\n1 0 0\n0 1 0\n").find("says 6 vertices, the file has 3"), std::string::npos);
+  EXPECT_NE(parse_error("6\n0 0 0\n1 0 0\n0 1 0\n").find("m.3d:4: not ours, not OBJ, and no other layout fits: the first line counts 6, and 3 lines of vertices follow"), std::string::npos);
   EXPECT_NE(parse_error("0 0 0\n1 0 0\n").find("not a multiple of 3"), std::string::npos);
   EXPECT_NE(parse_error("0 0 0\n1 0\n0 1 0\n").find("m.3d:2:"), std::string::npos);
   EXPECT_NE(parse_error("0 0 0\n1 x 0\n0 1 0\n").find("m.3d:2: expected a finite number, got \"x\""),

@@ -3,6 +3,7 @@
 // the plain legacy `.3d` that many course projects write, and Wavefront OBJ. docs/formats.md is the
 // specification. Readers tell the form by content, never by file name.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -35,5 +36,27 @@ Mesh parse_model(std::string_view text, const std::string& name);
 // allocated, and memory for them is taken only as the lines arrive.
 inline constexpr std::size_t kModelReadBlock = std::size_t{1} << 20;
 Mesh read_model_file(const std::string& path, std::size_t block_bytes = kModelReadBlock);
+
+// ---- The layouts other groups' generators write (docs/formats.md, "Other groups' layouts") ----
+// Besides ours and OBJ, a text model may be in any of the course's common layouts: vertex lines
+// with or without a count, blocks, indexed with counts, i<K> lines, nine numbers a line. The
+// layout is told from the whole file (its lines checked against every count it states); a file
+// that fits two layouts, or none, is refused naming them.
+struct ModelReading {
+  Mesh mesh;
+  // For a file in another group's layout, one line saying how it was read:
+  // `read planet.3d as "count, then x y z lines" (240 vertices)`, plus a warning when most of its
+  // triangles wind against its own normals. Empty for ours and OBJ.
+  std::string note;
+};
+// As parse_model / read_model_file, with `layout` naming the layout (empty: told by content). A
+// file starting with our #cg3d header is read as ours whatever `layout` says.
+ModelReading parse_model_as(std::string_view text, const std::string& name, std::string_view layout);
+ModelReading read_model_file_as(const std::string& path, std::string_view layout,
+                                std::size_t block_bytes = kModelReadBlock);
+// Why `layout` is not a layout name (the message lists them); empty when it is one.
+std::optional<std::string> model_layout_error(std::string_view layout);
+// One line per layout name, "  NAME   what it reads", for --help.
+std::string model_layout_help();
 
 }  // namespace cg

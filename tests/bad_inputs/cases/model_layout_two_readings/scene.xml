@@ -1,0 +1,7 @@
+<world>
+  <group>
+    <models>
+      <model file="m.3d"/>
+    </models>
+  </group>
+</world>
