@@ -114,7 +114,9 @@ int convert(const std::vector<std::string>& words, bool indexed, const std::stri
     const cg::ModelReading read = cg::read_model_file_as(words[1], layout);
     if (!read.note.empty()) std::fprintf(stderr, "generator: %s\n", cg::message_line(read.note).c_str());
     if (read.mesh.triangle_count() == 0) throw cg::UserError(cg::SourcePos{words[1], 0}, "the model has no triangles to write");
-    print_written(out, read.mesh, format, cg::write_model_file(out, read.mesh, format));
+    // (welded here, not inside the writer, so that the line printed counts what was written)
+    const cg::Mesh mesh = format == cg::ModelFormat::kIndexed && !read.mesh.indexed() ? cg::weld_identical(read.mesh) : read.mesh;
+    print_written(out, mesh, format, cg::write_model_file(out, mesh, format));
     return 0;
   });
 }

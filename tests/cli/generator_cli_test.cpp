@@ -295,6 +295,39 @@ TEST(GeneratorCli, successful_run_leaves_only_its_output) {
   EXPECT_EQ(listing(dir), std::vector<std::string>{"t.3d"});
 }
 
+// ---- convert --------------------------------------------------------------------------------
+
+TEST(GeneratorConvert, reads_another_groups_layout_and_writes_ours_obj_and_gltf_saying_how_it_read) {
+  const std::string dir = cg::test::scratch_dir("generator_convert");
+  std::ofstream(dir + "/planet.3d") << "4 2\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 1 2\n1 3 2\n";
+  for (const std::string out : {"ours.3d", "ours.3d.indexed", "planet.obj", "planet.glb"}) {
+    const ProcessResult r = generator({"convert", "planet.3d", out}, dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "generator: read planet.3d as \"nV nT header, x y z lines, index triples\" (4 vertices, 2 triangles, "
+                     "indices counted from 0)\n");
+    if (out != "planet.glb") {
+      const cg::Mesh mesh = cg::read_model_file(dir + "/" + out);
+      EXPECT_EQ(mesh.triangle_count(), 2u) << out;
+      EXPECT_EQ(mesh.corner(1, 1).position, glm::vec3(1, 1, 0)) << out;
+    }
+  }
+  const ProcessResult indexed = generator({"--indexed", "convert", "planet.3d", "welded.3d"}, dir);
+  EXPECT_EQ(indexed.out.substr(0, indexed.out.find('(')), "wrote welded.3d.indexed: 4 vertices, 2 triangles ");
+}
+
+TEST(GeneratorConvert, a_file_no_layout_fits_is_refused_and_nothing_is_written) {
+  const std::string dir = cg::test::scratch_dir("generator_convert_refused");
+  std::ofstream(dir + "/bad.3d") << "6\n0 0 0\n1 0 0\n0 1 0\n";
+  const ProcessResult r = generator({"convert", "bad.3d", "out.obj"}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("generator: bad.3d:4: not ours, not OBJ"), std::string::npos) << r.err;
+  EXPECT_EQ(listing(dir), std::vector<std::string>{"bad.3d"});
+  expect_usage_error(generator({"--layout", "bogus", "convert", "bad.3d", "out.obj"}, dir), "--layout: unknown model layout \"bogus\"");
+  expect_usage_error(generator({"--layout", "nine", "sphere", "1", "8", "8", "s.3d"}, dir), "--layout is for convert");
+  const ProcessResult named = generator({"--layout", "count-lines", "convert", "bad.3d", "out.obj"}, dir);
+  EXPECT_NE(named.err.find("not in layout \"count-lines\""), std::string::npos) << named.err;
+}
+
 }  // namespace
 
 // Progress goes to stderr only when it is a terminal: run under script(1), which gives the

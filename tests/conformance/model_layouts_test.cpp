@@ -65,12 +65,22 @@ TEST(StaffScenesInEveryLayout, draw_the_same_pixels_as_with_our_models) {
   for (const std::string& m : models) samples.push_back(cg::test::write_in_every_layout(cg::read_model_file((ours / m).string())));
   const std::size_t layouts = samples.front().size();
   std::map<std::string, cg::Image> reference;
-  for (const StaffScene& s : scenes) reference[s.name] = draw(ours / (s.name + ".xml"), s.lit);
+  const cg::Image black{256, 256, std::vector<std::uint8_t>(256 * 256 * 4, 0)};
+  for (const StaffScene& s : scenes) {
+    reference[s.name] = draw(ours / (s.name + ".xml"), s.lit);
+    const long drawn_pixels = differing_pixels(reference[s.name], black);
+    EXPECT_GT(drawn_pixels, 200) << s.name << " draws " << drawn_pixels << " pixels: the comparison would prove little";
+  }
   int drawn = 0;
   for (std::size_t k = 0; k < layouts; ++k) {
     const fs::path folder = cg::test::scratch_dir("layouts_" + samples.front()[k].name);
-    for (std::size_t m = 0; m < models.size(); ++m)
-      std::ofstream(folder / models[m], std::ios::binary) << samples[m][k].text;
+    for (std::size_t m = 0; m < models.size(); ++m) {
+      // A count-one-line teapot is one line of 1.1 MiB, past the readers' longest line (1 MiB,
+      // docs/formats.md): that one model stays ours.
+      const bool too_long = samples[m][k].text.size() > (std::size_t{1} << 20) && samples[m][k].layout == "count-one-line";
+      if (too_long) fs::copy_file(ours / models[m], folder / models[m], fs::copy_options::overwrite_existing);
+      else std::ofstream(folder / models[m], std::ios::binary) << samples[m][k].text;
+    }
     for (const StaffScene& s : scenes) {
       if (s.lit && !(samples.front()[k].attributes & cg::kNormal)) continue;
       fs::copy_file(ours / (s.name + ".xml"), folder / (s.name + ".xml"), fs::copy_options::overwrite_existing);
