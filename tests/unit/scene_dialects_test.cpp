@@ -134,7 +134,10 @@ TEST(SceneD0, typographic_quotes_of_the_syntax_sheet_load_with_a_warning) {
 
 TEST(SceneOld, founding_report_forms_point_XYZ_and_rotate_time_XYZ) {
   const Scene s = load_scene(data("old_report.xml"));
-  EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+  // Its one model is in the plain x y z layout of the report's time: the only warning says so.
+  ASSERT_EQ(s.warnings.size(), 1u) << s.warnings.front();
+  EXPECT_EQ(s.warnings[0], data("old_report.xml") + ":9: warning: read " + data("legacy_tri.3d") +
+                               " as \"x y z lines\" (6 vertices)");
   EXPECT_EQ(s.dialect, Dialect::kOldScene);
   // synthetic root (two top-level groups and a model under <scene>), then pre-order
   ASSERT_EQ(s.groups.size(), 4u);
