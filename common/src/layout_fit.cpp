@@ -12,6 +12,7 @@ namespace {
 bool vertex_width(std::uint64_t w) { return w == 3 || w == 6 || w == 8; }
 
 std::string lines_word(std::uint64_t n) { return grouped(n) + (n == 1 ? " line" : " lines"); }
+std::string numbers_word(std::uint64_t n) { return grouped(n) + (n == 1 ? " number" : " numbers"); }
 
 // A place in the runs: run `run`, `offset` lines into it.
 class Cursor {
@@ -45,13 +46,15 @@ class Fitter {
   Fitter(const Shape& shape, const std::optional<LayoutChoice>& choice) : shape_(shape), choice_(choice) {}
 
   std::vector<Plan> run(Miss& why) {
-    if (wants(Family::kLines)) fit_lines();
-    if (wants(Family::kNine)) fit_nine();
+    // (In this order: at a tie the first reason is kept, and a header's own reason says more than
+    // "the first line is not a vertex line".)
+    if (wants(Family::kTwoCounts)) fit_two_counts();
     if (wants(Family::kCountLines) || wants(Family::kCountOneLine) || wants(Family::kCountBlocks) ||
         wants(Family::kCountsBetween))
       fit_after_count();
-    if (wants(Family::kTwoCounts)) fit_two_counts();
     if (wants(Family::kILines)) fit_i_lines();
+    if (wants(Family::kNine)) fit_nine();
+    if (wants(Family::kLines)) fit_lines();
     why = miss_;
     return fits_;
   }
@@ -82,12 +85,12 @@ class Fitter {
   void fit_lines() {
     const LineRun& r = runs()[0];
     if (r.i_prefix || !vertex_width(r.width)) {
-      miss(r.first_line, "the first line holds " + grouped(r.width) + " numbers: not a vertex (3, 6 or 8), a count or counts");
+      miss(r.first_line, "the first line holds " + numbers_word(r.width) + ": not a vertex (3, 6 or 8), a count or counts");
       return;
     }
     if (runs().size() > 1) {
       if (runs()[1].i_prefix) return;  // i-lines' to judge
-      return miss(runs()[1].first_line, "line holds " + grouped(runs()[1].width) + " numbers where the lines before hold " +
+      return miss(runs()[1].first_line, "line holds " + numbers_word(runs()[1].width) + " where the lines before hold " +
                                             grouped(r.width));
     }
     if (r.count % 3 != 0)
@@ -99,7 +102,7 @@ class Fitter {
 
   void fit_nine() {
     const LineRun& r = runs()[0];
-    if (r.width != 9 || r.i_prefix) return;  // kLines has said what the first line is not
+    if (r.width != 9 || r.i_prefix) return;  // fit_lines() says what the first line is not
     if (runs().size() > 1) return miss_extra(1, "lines of nine numbers (one triangle each)");
     Plan p = plan(Family::kNine, r);
     p.vertices = r.count * 3;
@@ -141,7 +144,7 @@ class Fitter {
     const LineRun& body = runs()[1];
     if (!vertex_width(body.width) || body.i_prefix) {
       if (body.count != 1 || body.width <= 8)
-        miss(body.first_line, "line holds " + grouped(body.width) + " numbers: not a vertex line (3, 6 or 8)");
+        miss(body.first_line, "line holds " + numbers_word(body.width) + ": not a vertex line (3, 6 or 8)");
       return;
     }
     const std::uint64_t lines = body.count;
@@ -206,7 +209,7 @@ class Fitter {
     if (!p.normal_block && !p.uv_block) return;  // positions alone: count-lines
     if (!c.at_end()) {
       if (c.run().width == 1 || c.run().width == 3) return;  // a triangle count, indices: counts-between
-      return miss(c.line(), "line holds " + grouped(c.run().width) + " numbers after the blocks");
+      return miss(c.line(), "line holds " + numbers_word(c.run().width) + " after the blocks");
     }
     if (n % 3 != 0) return miss(runs()[0].first_line, "the count " + grouped(n) + " is not a multiple of 3 (three vertices a triangle)");
     fits_.push_back(p);
@@ -230,7 +233,7 @@ class Fitter {
     if (start.at_end()) return miss(start.line(), "the file ends after its counts");
     const LineRun& vr = start.run();
     if (nv > 0 && (!vertex_width(vr.width) || vr.i_prefix))
-      return miss(vr.first_line, "line holds " + grouped(vr.width) + " numbers: not a vertex line (3, 6 or 8)");
+      return miss(vr.first_line, "line holds " + numbers_word(vr.width) + ": not a vertex line (3, 6 or 8)");
     if (nv > 0 && start.left_in_run() < nv)
       return miss(vr.last_line, "the header counts " + grouped(nv) + " vertices; " + lines_word(start.left_in_run()) +
                                     " of " + grouped(vr.width) + " numbers follow");
@@ -272,7 +275,7 @@ class Fitter {
     const LineRun& ir = c.run();
     if (ir.i_prefix || (ir.width != 3 && ir.width != 1)) {
       if (!p.normal_block && !p.uv_block)
-        miss(ir.first_line, "line holds " + grouped(ir.width) + " numbers where indices (3 a line, or 1) were expected");
+        miss(ir.first_line, "line holds " + numbers_word(ir.width) + " where indices (3 a line, or 1) were expected");
       return;
     }
     if (!c.last_run()) return miss_extra(runs().size() - 1, "the indices");
@@ -310,7 +313,7 @@ class Fitter {
     const LineRun& ir = runs()[1];
     if (runs().size() > 2) return miss_extra(2, "the i lines");
     if (ir.width != 1 && ir.width != 3)
-      return miss(ir.first_line, "an i line holds " + grouped(ir.width) + " numbers: one index (or three)");
+      return miss(ir.first_line, "an i line holds " + numbers_word(ir.width) + ": one index (or three)");
     if (ir.integer_tail < ir.count) return miss(ir.last_line, "i lines must hold integers (vertex indices)");
     const std::uint64_t indices = ir.count * ir.width;
     if (indices % 3 != 0) return miss(ir.last_line, grouped(indices) + " indices are not a multiple of 3 (three a triangle)");
