@@ -138,7 +138,7 @@ std::string engine_usage() {
          "  --export-cycle S  the exported animation's length in seconds (default: the common cycle)\n"
          "  --model-layout NAME  read every model file (but ours, with its #cg3d header) in the\n"
          "                    layout NAME instead of telling it by content (docs/formats.md):\n" +
-         model_layout_help() +
+         model_layout_help("                      ") +
          "                    (an indexed layout takes -0based or -1based: nv-nt-1based)\n"
          "  --help, --version\n";
 }

@@ -288,10 +288,10 @@ ModelReading parse_lines(const OpenReader& open, const std::uint64_t& total_size
 
 }  // namespace
 
-std::string model_layout_help() {
+std::string model_layout_help(std::string_view indent) {
   std::string out;
   for (const model_layouts::LayoutName& n : model_layouts::layout_names())
-    out += "  " + std::string(n.name) + std::string(n.name.size() < 16 ? 16 - n.name.size() : 1, ' ') +
+    out += std::string(indent) + std::string(n.name) + std::string(n.name.size() < 16 ? 16 - n.name.size() : 1, ' ') +
            std::string(n.meaning) + "\n";
   return out;
 }

@@ -56,7 +56,7 @@ ModelReading read_model_file_as(const std::string& path, std::string_view layout
                                 std::size_t block_bytes = kModelReadBlock);
 // Why `layout` is not a layout name (the message lists them); empty when it is one.
 std::optional<std::string> model_layout_error(std::string_view layout);
-// One line per layout name, "  NAME   what it reads", for --help.
-std::string model_layout_help();
+// One line per layout name, `indent` NAME, what it reads, for --help.
+std::string model_layout_help(std::string_view indent = "  ");
 
 }  // namespace cg
