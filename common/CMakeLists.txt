@@ -12,6 +12,7 @@ add_library(cg_common STATIC
   src/layout_scan.cpp
   src/layout_fit.cpp
   src/layout_read.cpp
+  src/binary_layout.cpp
   src/patch.cpp
   src/catmull_rom.cpp
   src/image.cpp

@@ -2,6 +2,7 @@
 // the scan saw, so memory is taken once, exactly, and never from a count alone.
 #include <limits>
 
+#include "binary_layout.hpp"
 #include "cg/bulk_memory.hpp"
 #include "layouts.hpp"
 
@@ -185,6 +186,8 @@ const std::vector<LayoutName>& layout_names() {
     std::vector<LayoutName> out{{"ours", "the project's own .3d and .3d.indexed (a #cg3d header)"},
                                 {"obj", "Wavefront OBJ text"}};
     for (const FamilyName& f : family_names()) out.push_back({f.name, f.meaning});
+    out.push_back({kBinaryXyz, "binary, no header: little-endian floats x y z, three vertices a triangle"});
+    out.push_back({kBinaryXyzNormalUv, "binary, no header: floats x y z nx ny nz u v, three vertices a triangle"});
     return out;
   }();
   return names;

@@ -3,11 +3,13 @@
 #include <cstdint>
 #include <limits>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <optional>
 
 #include "cg/bulk_memory.hpp"
 #include "cg/model_io.hpp"
+#include "binary_layout.hpp"
 #include "layouts.hpp"
 #include "model_text.hpp"
 
@@ -194,18 +196,22 @@ Winding winding_against_normals(const Mesh& mesh) {
   return w;
 }
 
+// What the note adds when more than half the triangles wind against their normals; else nothing.
+std::string winding_warning(const Mesh& mesh) {
+  const Winding w = winding_against_normals(mesh);
+  if (w.judged == 0 || 2 * w.against <= w.judged) return {};
+  return "; " + grouped(w.against) + " of its " + grouped(w.judged) +
+         " triangles wind clockwise seen from the side their normals face, so culling hides them "
+         "(the file's corners run the other way round from OpenGL's front faces)";
+}
+
 std::string reading_note(const std::string& name, const model_layouts::Plan& plan, const Mesh& mesh) {
   std::string counts = grouped(mesh.vertices.size()) + (mesh.vertices.size() == 1 ? " vertex" : " vertices");
   if (mesh.indexed())
     counts += ", " + grouped(mesh.triangle_count()) + (mesh.triangle_count() == 1 ? " triangle" : " triangles") +
               ", indices counted from " + std::to_string(plan.base);
   std::string note = "read " + shown_path(name) + " as \"" + model_layouts::describe(plan) + "\" (" + counts + ")";
-  const Winding w = winding_against_normals(mesh);
-  if (w.judged > 0 && 2 * w.against > w.judged)
-    note += "; " + grouped(w.against) + " of its " + grouped(w.judged) +
-            " triangles wind clockwise seen from the side their normals face, so culling hides them "
-            "(the file's corners run the other way round from OpenGL's front faces)";
-  return note;
+  return note + winding_warning(mesh);
 }
 
 // False when `read` took a block of normals and one of them is not of unit length (within 1 %).
@@ -286,6 +292,14 @@ ModelReading parse_lines(const OpenReader& open, const std::uint64_t& total_size
   return read_other_layout(open, name, choice, layout);
 }
 
+// A binary file read as the layout named: the note says so, as for text layouts.
+ModelReading binary_reading(Mesh mesh, const std::string& name, std::string_view layout) {
+  ModelReading out{std::move(mesh), {}};
+  out.note = "read " + shown_path(name) + " as \"" + std::string(layout) + "\" (" + grouped(out.mesh.vertices.size()) +
+             " vertices)" + winding_warning(out.mesh);
+  return out;
+}
+
 }  // namespace
 
 std::string model_layout_help(std::string_view indent) {
@@ -297,11 +311,23 @@ std::string model_layout_help(std::string_view indent) {
 }
 
 std::optional<std::string> model_layout_error(std::string_view layout) {
-  if (layout == "ours" || layout == "obj" || model_layouts::choice_for_name(layout)) return std::nullopt;
+  if (layout == "ours" || layout == "obj" || model_layouts::choice_for_name(layout) ||
+      model_layouts::binary_vertex_floats(layout) > 0)
+    return std::nullopt;
   return unknown_layout_message(layout);
 }
 
 ModelReading parse_model_as(std::string_view text, const std::string& name, std::string_view layout) {
+  if (const int floats = model_layouts::binary_vertex_floats(layout)) {
+    std::size_t at = 0;
+    const model_layouts::BinarySource read = [&](void* out, std::size_t n) {
+      n = std::min(n, text.size() - at);
+      std::memcpy(out, text.data() + at, n);
+      at += n;
+      return n;
+    };
+    return binary_reading(model_layouts::read_binary(read, text.size(), name, floats), name, layout);
+  }
   if (text.find('\0') != std::string_view::npos) throw UserError(SourcePos{name, 0}, std::string(model_text::kBinaryRefused));
   std::optional<LineReader> reader;
   const std::uint64_t size = text.size();
@@ -309,6 +335,11 @@ ModelReading parse_model_as(std::string_view text, const std::string& name, std:
 }
 
 ModelReading read_model_file_as(const std::string& path, std::string_view layout, std::size_t block_bytes) {
+  if (const int floats = model_layouts::binary_vertex_floats(layout)) {
+    InputFile file(path, "model file");
+    const model_layouts::BinarySource read = [&](void* out, std::size_t n) { return file.read(out, n); };
+    return binary_reading(model_layouts::read_binary(read, file.size(), path, floats), path, layout);
+  }
   std::optional<InputFile> file;
   std::optional<LineReader> reader;
   std::uint64_t size = 0;

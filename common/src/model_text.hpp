@@ -18,12 +18,13 @@ inline constexpr int kFormatVersion = 1;
 // the file is something else, and reading on would hold it all in memory.
 inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 
-// What a file with NUL bytes is told: binary, and a headerless binary file of floats cannot be
-// read, because nothing in it says whether a vertex takes 12 bytes (x y z) or 32 (x y z nx ny nz u v).
+// What a file with NUL bytes is told when no layout is named: binary, and a headerless binary file
+// of floats cannot be told, because nothing in it says whether a vertex takes 12 bytes (x y z) or
+// 32 (x y z nx ny nz u v); binary_layout.hpp reads either when it is named.
 inline constexpr std::string_view kBinaryRefused =
-    "not a text model file (contains NUL bytes); a binary file without a header cannot be read: its vertices "
-    "could be 12 bytes (x y z floats) or 32 (x y z nx ny nz u v), and nothing in it says which; write it as text "
-    "(any layout of docs/formats.md)";
+    "not a text model file (contains NUL bytes). A binary file without a header may hold 12-byte vertices (x y z "
+    "floats) or 32-byte ones (x y z nx ny nz u v), and nothing in it says which: name its layout, "
+    "layout=\"binary-xyz\" or layout=\"binary-xyz-normal-uv\" (engine --model-layout NAME)";
 
 // Splits text into lines, tracking the line number. Reads either text already in memory or a file
 // in blocks of `block` bytes (so reading a model never holds its whole text: peak memory stays

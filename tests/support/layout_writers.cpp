@@ -1,5 +1,6 @@
 #include "support/layout_writers.hpp"
 
+#include <bit>
 #include <functional>
 #include <random>
 
@@ -75,6 +76,23 @@ Mesh random_indexed_mesh(unsigned seed, int vertices, int triangles) {
   for (int k = 0; k < 3 * triangles; ++k)
     m.indices.push_back(k < vertices ? static_cast<std::uint32_t>(k) : any(random));  // every vertex used
   return m;
+}
+
+std::vector<LayoutSample> write_in_binary_layouts(const Mesh& mesh) {
+  std::vector<LayoutSample> out;
+  for (const int floats : {3, 8}) {
+    std::string bytes;
+    for (const Vertex& v : expand(mesh).vertices) {
+      const float n[8] = {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y};
+      for (int k = 0; k < floats; ++k) {
+        const auto bits = std::bit_cast<std::uint32_t>(n[k]);
+        for (int b = 0; b < 4; ++b) bytes += static_cast<char>((bits >> (8 * b)) & 0xffu);
+      }
+    }
+    const std::string layout = floats == 3 ? "binary-xyz" : "binary-xyz-normal-uv";
+    out.push_back({layout, bytes, attributes_of(floats), layout});
+  }
+  return out;
 }
 
 std::vector<LayoutSample> write_in_every_layout(const Mesh& input) {

@@ -22,6 +22,11 @@ struct LayoutSample {
 // range shows their base.
 std::vector<LayoutSample> write_in_every_layout(const Mesh& mesh);
 
+// `mesh`'s triangles as headerless binary files (little-endian floats, three vertices a
+// triangle): "binary-xyz" (12-byte vertices) and "binary-xyz-normal-uv" (32-byte). Never told by
+// content; read only with the layout named.
+std::vector<LayoutSample> write_in_binary_layouts(const Mesh& mesh);
+
 // A random mesh of `triangles` triangles over `vertices` shared vertices (every one used), with
 // unit normals and texture coordinates whose values all read back exactly from text.
 Mesh random_indexed_mesh(unsigned seed, int vertices, int triangles);

@@ -130,8 +130,27 @@ TEST(ModelLayouts, a_named_layout_skips_detection_and_says_why_a_file_is_not_in_
 TEST(ModelLayouts, headerless_binary_is_refused_saying_why_it_cannot_be_told) {
   const std::string binary("\x00\x00\x80\x3f\x00\x00\x00\x00", 8);
   const std::string e = error_of(binary);
-  EXPECT_THAT(e, HasSubstr("12 bytes"));
-  EXPECT_THAT(e, HasSubstr("32"));
+  EXPECT_THAT(e, HasSubstr("12-byte vertices"));
+  EXPECT_THAT(e, HasSubstr("32-byte"));
+  EXPECT_THAT(e, HasSubstr("layout=\"binary-xyz\""));
+}
+
+TEST(ModelLayouts, headerless_binary_reads_back_when_its_layout_is_named) {
+  const cg::Mesh mesh = cg::test::random_indexed_mesh(5, 10, 8);
+  const std::string dir = cg::test::scratch_dir("model_layouts_binary");
+  for (const cg::test::LayoutSample& s : cg::test::write_in_binary_layouts(mesh)) {
+    expect_same_triangles(mesh, cg::parse_model_as(s.text, "b.bin", s.layout).mesh, s.attributes, s.name);
+    std::ofstream(dir + "/b.bin", std::ios::binary) << s.text;
+    const cg::ModelReading read = cg::read_model_file_as(dir + "/b.bin", s.layout);
+    expect_same_triangles(mesh, read.mesh, s.attributes, s.name + " from the file");
+    EXPECT_THAT(read.note, HasSubstr("as \"" + s.layout + "\" (24 vertices)"));
+    EXPECT_THAT(error_of(s.text), HasSubstr("layout=\"binary-xyz\" or layout=\"binary-xyz-normal-uv\""));
+    EXPECT_THAT(error_of(s.text.substr(0, s.text.size() - 4), s.layout), HasSubstr("not a whole number of triangles"));
+  }
+  std::string nan_at_byte_4 = cg::test::write_in_binary_layouts(mesh).front().text;
+  const unsigned char quiet_nan[4] = {0x00, 0x00, 0xc0, 0x7f};  // little-endian
+  for (int b = 0; b < 4; ++b) nan_at_byte_4[static_cast<std::size_t>(4 + b)] = static_cast<char>(quiet_nan[b]);
+  EXPECT_THAT(error_of(nan_at_byte_4, "binary-xyz"), HasSubstr("vertex 0 (byte 4) holds a number that is not finite"));
 }
 
 TEST(ModelLayouts, broken_files_are_refused_at_their_line) {
