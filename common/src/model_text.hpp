@@ -49,8 +49,11 @@ class LineReader {
     }
     return false;
   }
-  // Skips a UTF-8 byte-order mark at the very start.
+  // Skips a UTF-8 byte-order mark at the very start (reading on until three bytes are there: a
+  // block may be smaller than the mark).
   void skip_bom() {
+    while (size_ - pos_ < 3 && refill()) {
+    }
     if (size_ - pos_ >= 3 && std::memcmp(data_ + pos_, "\xEF\xBB\xBF", 3) == 0) pos_ += 3;
   }
   int line() const { return line_; }

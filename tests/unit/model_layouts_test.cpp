@@ -71,6 +71,17 @@ TEST(ModelLayouts, every_layout_reads_the_same_when_named_and_from_a_file_in_sma
   }
 }
 
+// fuzz_model_file: with blocks of 1 or 2 bytes the byte-order mark was not yet in the buffer when
+// it was to be skipped, so the file read "\xEF\xBB\xBF" as its first line, while the same bytes
+// in memory read as an empty count-lines model.
+TEST(ModelLayouts, byte_order_mark_is_skipped_with_blocks_smaller_than_it_bug) {
+  const std::string dir = cg::test::scratch_dir("model_layouts_bom");
+  const std::string text = "\xEF\xBB\xBF\n3\r\r\r\n0 0 0\n1 0 0\n0 1 0\n";
+  std::ofstream(dir + "/bom.3d", std::ios::binary) << text;
+  for (const std::size_t block : {1u, 2u, 3u, 4u})
+    EXPECT_EQ(cg::read_model_file(dir + "/bom.3d", block).vertices, cg::parse_model(text, "bom.3d").vertices) << block;
+}
+
 TEST(ModelLayouts, note_states_the_layout_the_counts_and_the_indices_base) {
   const std::string count_lines = "3\n0 0 0\n1 0 0\n0 1 0\n";
   EXPECT_EQ(cg::parse_model_as(count_lines, "planet.3d", {}).note,
