@@ -48,7 +48,14 @@ struct EngineOptions {
   double export_cycle = 0.0;
   bool export_loops = false;
   bool export_cubic = false;
+
+  // --model-layout NAME: the layout of every model file in another group's layout (skips telling
+  // it by content; a file with our #cg3d header is still ours). Empty: told by content.
+  std::string model_layout;
 };
+
+// What loading the scene takes from the command line.
+scene::LoadOptions load_options(const EngineOptions& options);
 
 class ArgumentError : public std::runtime_error {
  public:

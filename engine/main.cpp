@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
   try {
     // Every file read from here on is an input no output may overwrite (output/inputs_guard.hpp).
     cg::record_inputs_read();
-    cg::scene::Scene scene = cg::scene::load_scene(options.scene_file, options.load);
+    cg::scene::Scene scene = cg::scene::load_scene(options.scene_file, load_options(options));
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", cg::message_line(w).c_str());
     check_frame_outputs(scene, options);
     if (!options.export_path.empty()) {

@@ -18,6 +18,14 @@ inline constexpr int kFormatVersion = 1;
 // the file is something else, and reading on would hold it all in memory.
 inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 
+// What a file with NUL bytes is told when no layout is named: binary, and a headerless binary file
+// of floats cannot be told, because nothing in it says whether a vertex takes 12 bytes (x y z) or
+// 32 (x y z nx ny nz u v); binary_layout.hpp reads either when it is named.
+inline constexpr std::string_view kBinaryRefused =
+    "not a text model file (contains NUL bytes). A binary file without a header may hold 12-byte vertices (x y z "
+    "floats) or 32-byte ones (x y z nx ny nz u v), and nothing in it says which: name its layout, "
+    "layout=\"binary-xyz\" or layout=\"binary-xyz-normal-uv\" (engine --model-layout NAME)";
+
 // Splits text into lines, tracking the line number. Reads either text already in memory or a file
 // in blocks of `block` bytes (so reading a model never holds its whole text: peak memory stays
 // near the mesh's). A line returned by next() stays valid until the following call.
@@ -41,8 +49,11 @@ class LineReader {
     }
     return false;
   }
-  // Skips a UTF-8 byte-order mark at the very start.
+  // Skips a UTF-8 byte-order mark at the very start (reading on until three bytes are there: a
+  // block may be smaller than the mark).
   void skip_bom() {
+    while (size_ - pos_ < 3 && refill()) {
+    }
     if (size_ - pos_ >= 3 && std::memcmp(data_ + pos_, "\xEF\xBB\xBF", 3) == 0) pos_ += 3;
   }
   int line() const { return line_; }
@@ -99,7 +110,7 @@ class LineReader {
     if (buffer_.size() < rest + block_) buffer_.resize(rest + block_);
     const std::size_t got = file_->read(buffer_.data() + rest, block_);
     if (std::memchr(buffer_.data() + rest, '\0', got))
-      throw UserError(SourcePos{name_, 0}, "not a text model file (contains NUL bytes)");
+      throw UserError(SourcePos{name_, 0}, std::string(kBinaryRefused));
     size_ += got;
     data_ = buffer_.data();
     return got > 0;

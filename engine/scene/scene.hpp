@@ -117,6 +117,9 @@ struct LoadOptions {
   // reading of a number, a default for what is missing, a value clamped, a tag mended) is an
   // error instead of a warning (docs/scene-format.md).
   bool strict = false;
+  // The layout of every model file told by content (ours and OBJ with their headers excepted):
+  // a name from cg::model_layout_help(); empty: told by content. A <model layout="..."> wins.
+  std::string model_layout{};
 };
 
 struct Scene {
