@@ -43,30 +43,9 @@ set_source_files_properties(src/stb_decoder.cpp PROPERTIES COMPILE_OPTIONS
 # first). A header in which any edited line is missing (another stb version) is used as it is,
 # with a warning.
 find_file(CG_STB_IMAGE_HEADER stb/stb_image.h REQUIRED)
-file(READ "${CG_STB_IMAGE_HEADER}" stb_image_text)
-set(stb_edits_found TRUE)
-# stb_edit(FIND REPLACE): replaces the one line FIND of the header's text with REPLACE.
-function(stb_edit find replace)
-  string(FIND "${stb_image_text}" "${find}" at)
-  if(at EQUAL -1)
-    set(stb_edits_found FALSE PARENT_SCOPE)
-  else()
-    string(REPLACE "${find}" "${replace}" edited "${stb_image_text}")
-    set(stb_image_text "${edited}" PARENT_SCOPE)
-  endif()
-endfunction()
-stb_edit("   h->size[k] = 0;\n"
-  "   memset(h->size + k, 0, sizeof(h->size) - k); /* unused entries zeroed (cg build) */\n")
-stb_edit("   for (k=FAST_BITS+1 ; ; ++k)\n"
-  "   for (k=FAST_BITS+1 ; k < 17; ++k) /* stops at the last length (cg build) */\n")
-set(stb_huffman_assert
-  "   STBI_ASSERT((((j->code_buffer) >> (32 - h->size[c])) & stbi__bmask[h->size[c]]) == h->code[c]);\n")
-stb_edit("${stb_huffman_assert}"
-  "   if (c < 0 || c >= 256 || h->size[c] != k) return -1; /* no symbol of this length (cg build) */\n${stb_huffman_assert}")
+include(${CMAKE_CURRENT_SOURCE_DIR}/stb_patch.cmake)
+cg_stb_patched_copy("${CG_STB_IMAGE_HEADER}" "${CMAKE_BINARY_DIR}/stb-patched" stb_edits_found)
 if(stb_edits_found)
-  file(WRITE "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h.new" "${stb_image_text}")
-  file(COPY_FILE "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h.new" "${CMAKE_BINARY_DIR}/stb-patched/stb/stb_image.h"
-    ONLY_IF_DIFFERENT)
   set_property(SOURCE src/stb_decoder.cpp APPEND PROPERTY INCLUDE_DIRECTORIES "${CMAKE_BINARY_DIR}/stb-patched")
   message(STATUS "stb_image: the JPEG Huffman checks added to a copy of ${CG_STB_IMAGE_HEADER}")
 else()

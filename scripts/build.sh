@@ -13,3 +13,11 @@ elif ((${#extra[@]})); then
   cmake -S "$root" -B "$build" "${extra[@]}"
 fi
 cmake --build "$build" --parallel "$(nproc)"
+# The web page's scene module (web/wasm), where emscripten is installed; CG_WEB_MODULE=0 skips it.
+if [ "${CG_WEB_MODULE:-1}" = 0 ]; then
+  echo "build: the web page's scene module is skipped (CG_WEB_MODULE=0)"
+elif command -v emcc >/dev/null; then
+  "$root/scripts/build-wasm.sh" "$build"
+else
+  echo "build: emscripten (emcc) is not installed, so the web page's scene module is not built and its browser tests skip (scripts/install-deps.sh installs it)"
+fi

@@ -24,6 +24,8 @@ packages=(
   libfmt-dev                                # Dragonbox: shortest float text in model files
   libspng-dev                               # fast PNG writing (headless frames, screenshots)
   chromium                                  # the browser test of the web viewer (tests/browser)
+  emscripten                                # the web page's scene module (web/wasm, scripts/build-wasm.sh)
+  dpkg-dev                                  # apt-get source: tinyxml2's source for that module
 )
 # node and npm run the Khronos glTF-Validator in the tests (tests/gltf_validator), install three.js
 # for the web viewer (web/, scripts/serve-web.sh) and drive Chromium in the browser test. A node
@@ -32,12 +34,26 @@ if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   packages+=(nodejs npm)
 fi
 
+# The scene module compiles tinyxml2 from Debian's source package (scripts/fetch-web-sources.sh):
+# apt needs a deb-src entry, made from the deb entries of the deb822 sources file when none exists.
+deb822=/etc/apt/sources.list.d/debian.sources
+deb_src=/etc/apt/sources.list.d/cg-deb-src.sources
+needs_update=0
+if ! grep -rqsE '^(Types:.*deb-src|deb-src )' /etc/apt/sources.list /etc/apt/sources.list.d/ && [ -f "$deb822" ]; then
+  echo "install-deps: adding a deb-src entry ($deb_src)"
+  sed 's/^Types: deb$/Types: deb-src/' "$deb822" | { if [ "$(id -u)" -eq 0 ]; then cat >"$deb_src"; else sudo tee "$deb_src" >/dev/null; fi; }
+  needs_update=1
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if ((${#missing[@]} == 0)); then
   echo "install-deps: all ${#packages[@]} packages already installed"
+  if ((needs_update)); then
+    if [ "$(id -u)" -eq 0 ]; then apt-get update -qq; else sudo apt-get update -qq; fi
+  fi
   exit 0
 fi
 

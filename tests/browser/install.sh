@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The browser test's fixture: the web viewer (web/, with three.js) into BUILD/web and the
 # Chromium driver (tests/browser, with puppeteer-core) into BUILD/browser-driver, each by
-# scripts/npm-ci.sh from its lock file. Where node or npm is missing it installs nothing, says so,
+# scripts/npm-ci.sh from its lock file, and the scene module (BUILD/wasm, built by
+# scripts/build.sh where emscripten is installed) beside the page; without it the tests of
+# scenes read in the browser skip. Where node or npm is missing it installs nothing, says so,
 # and succeeds: the browser test then skips, saying why.
 #   tests/browser/install.sh BUILD
 set -euo pipefail
@@ -11,6 +13,14 @@ status=0
 "$root/web/install.sh" "$build/web" || status=$?
 if ((status == 0)); then
   "$root/scripts/npm-ci.sh" "$root/tests/browser" "$build/browser-driver" render_pages.mjs || status=$?
+fi
+if ((status == 0)); then
+  rm -f "$build/web/scene_reader.js" "$build/web/scene_reader.wasm"
+  if [ -f "$build/wasm/scene_reader.js" ]; then
+    cp "$build/wasm/scene_reader.js" "$build/wasm/scene_reader.wasm" "$build/web/"
+  else
+    echo "browser_install: no scene module in $build/wasm (emscripten is not installed?); its tests will skip"
+  fi
 fi
 if ((status == 3)); then
   echo "browser_install: node or npm is not installed; the browser test will skip"

@@ -68,7 +68,9 @@ export function wireControls(viewer, { onFiles }) {
   window.addEventListener('drop', (e) => {
     e.preventDefault();
     hint.hidden = true;
-    if (e.dataTransfer && e.dataTransfer.files.length > 0) onFiles([...e.dataTransfer.files]);
+    // A dropped folder is only reachable through its entry, taken while the event lasts.
+    const entries = e.dataTransfer ? [...e.dataTransfer.items].map((i) => i.webkitGetAsEntry?.()).filter(Boolean) : [];
+    if (e.dataTransfer && (e.dataTransfer.files.length > 0 || entries.length > 0)) onFiles([...e.dataTransfer.files], entries);
   });
   refresh();
 }

@@ -6,6 +6,7 @@
 import { Viewer } from './viewer.js';
 import { wireControls, pickMain } from './controls.js';
 import { parseParams } from './params.js';
+import { ScenePage, holdsScene } from './scene-page.js';
 
 const message = document.getElementById('message');
 const kTitle = document.title;
@@ -41,8 +42,20 @@ async function start() {
     await viewer.drawNow();
     document.title = `${viewer.name} — ${kTitle}`;
   };
+  const scenes = new ScenePage(viewer, {
+    say,
+    editor: document.getElementById('editor'),
+    warnings: document.getElementById('warnings'),
+    strict: params.strict,
+  });
   wireControls(viewer, {
-    onFiles: (files) => {
+    onFiles: (files, entries = []) => {
+      if (holdsScene(files, entries)) {
+        // A scene read by the engine's code: its title once drawn is the scene's name.
+        scenes.openFiles(files, entries).then(() => viewer.drawNow())
+          .then(() => { document.title = `${viewer.name} — ${kTitle}`; }).catch(fail);
+        return;
+      }
       let picked;
       try {
         picked = pickMain(files);
@@ -54,12 +67,13 @@ async function start() {
     },
   });
 
-  if (params.src === null) {
-    say('Drop a .glb or .gltf file here, or open one (the button below).');
+  if (params.src === null && params.scene === null) {
+    say('Drop a scene folder, a scene .xml with its files, or a .glb or .gltf file here, or open one (the button below).');
     return;
   }
   if (params.time !== null) viewer.setPlaying(false);
-  await open(params.src, params.src);
+  if (params.scene !== null) await scenes.openUrl(params.scene);
+  else await open(params.src, params.src);
   if (params.time !== null) viewer.setTime(params.time);
   await viewer.drawNow();
   document.title = 'ready';

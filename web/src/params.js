@@ -2,6 +2,9 @@
 // checks it (web/test/params.test.mjs).
 //
 //   src=FILE.glb   the file to open, relative to the page (or an absolute http URL)
+//   scene=F.xml    a scene file to read with the engine's own code (scene-reader.js), relative
+//                  to the page; its models, patches and textures are fetched from beside it
+//   strict=1       read the scene as the engine's --strict does
 //   t=SECONDS      stop the clock at t and draw that frame; then document.title is "ready"
 //   speed=X        the clock's rate (default 1; 0 is allowed: time stands still while "playing")
 //   look=L         engine | three | auto (default: engine for files this toolchain wrote)
@@ -12,7 +15,7 @@
 
 export const kLooks = ['auto', 'engine', 'three'];
 
-const kKnown = ['src', 't', 'speed', 'look', 'ui'];
+const kKnown = ['src', 'scene', 't', 'speed', 'look', 'ui', 'strict'];
 
 function number(name, text) {
   const trimmed = text.trim();
@@ -21,9 +24,17 @@ function number(name, text) {
   return value;
 }
 
+// A 0/1 parameter (also false/true); `otherwise` when absent.
+function flag(query, name, otherwise) {
+  if (!query.has(name)) return otherwise;
+  const value = query.get(name);
+  if (!['0', '1', 'false', 'true'].includes(value)) throw new Error(`${name}=${value} is not 0 or 1`);
+  return value === '1' || value === 'true';
+}
+
 export function parseParams(search) {
   const query = new URLSearchParams(search);
-  const params = { src: null, time: null, speed: 1, look: 'auto', ui: true, warnings: [] };
+  const params = { src: null, scene: null, strict: false, time: null, speed: 1, look: 'auto', ui: true, warnings: [] };
   for (const key of new Set(query.keys())) {
     if (!kKnown.includes(key)) params.warnings.push(`unknown parameter ${key}= ignored (known: ${kKnown.join(', ')})`);
     else if (query.getAll(key).length > 1) throw new Error(`${key}= is given ${query.getAll(key).length} times`);
@@ -32,20 +43,22 @@ export function parseParams(search) {
     params.src = query.get('src');
     if (params.src === '') throw new Error('src= is empty (give a .glb or .gltf file, relative to the page)');
   }
+  if (query.has('scene')) {
+    params.scene = query.get('scene');
+    if (params.scene === '') throw new Error('scene= is empty (give a scene .xml file, relative to the page)');
+    if (params.src !== null) throw new Error('src= and scene= are both given (open one file)');
+  }
   if (query.has('t')) {
     params.time = number('t', query.get('t'));
-    if (params.src === null) throw new Error('t= needs src= (the file to show at that time)');
+    if (params.src === null && params.scene === null) throw new Error('t= needs src= or scene= (the file to show at that time)');
   }
+  params.strict = flag(query, 'strict', false);
   if (query.has('speed')) params.speed = number('speed', query.get('speed'));
   if (query.has('look')) {
     params.look = query.get('look');
     if (!kLooks.includes(params.look)) throw new Error(`look=${params.look} is not one of ${kLooks.join(', ')}`);
   }
-  if (query.has('ui')) {
-    const ui = query.get('ui');
-    if (!['0', '1', 'false', 'true'].includes(ui)) throw new Error(`ui=${ui} is not 0 or 1`);
-    params.ui = ui === '1' || ui === 'true';
-  }
+  params.ui = flag(query, 'ui', true);
   return params;
 }
 

@@ -45,8 +45,9 @@ export class Viewer {
 
   // Loads a glTF from a URL (relative to the page) or from dropped files ({ main: File, others:
   // File[] }: a .gltf with its .bin and images). Resolves when the first frame can be drawn;
-  // rejects with an Error whose message names the file.
-  async load(source) {
+  // rejects with an Error whose message names the file. `keepView`: the camera and the clock stay
+  // as they are (a scene read again after an edit); otherwise the file opens at its own camera, t = 0.
+  async load(source, { keepView = false } = {}) {
     const manager = new THREE.LoadingManager();
     const blobs = [];
     let gltf;
@@ -73,10 +74,11 @@ export class Viewer {
     } finally {
       for (const url of blobs) URL.revokeObjectURL(url);
     }
-    this.#show(gltf);
+    this.#show(gltf, keepView && this.home !== null);
   }
 
-  #show(gltf) {
+  #show(gltf, keepView) {
+    const time = this.time;
     if (this.content) {
       this.scene.remove(this.content);
       if (this.engineLook) this.engineLook.dispose();
@@ -95,7 +97,8 @@ export class Viewer {
     this.setLook(this.preferredLook);
     this.setTime(0);
     this.home = this.#homeCamera(gltf);
-    this.goHome();
+    if (keepView) this.setTime(time);
+    else this.goHome();
     this.onChange();
   }
 

@@ -36,7 +36,7 @@ test('t without src, an empty src, a repeated parameter, a bad look or ui are er
 test('an unknown parameter is a warning, not an error', () => {
   const p = parseParams('?src=a.glb&utm_source=mail');
   assert.equal(p.src, 'a.glb');
-  assert.deepEqual(p.warnings, ['unknown parameter utm_source= ignored (known: src, t, speed, look, ui)']);
+  assert.deepEqual(p.warnings, ['unknown parameter utm_source= ignored (known: src, scene, t, speed, look, ui, strict)']);
 });
 
 test('look, ui and speed', () => {
@@ -45,6 +45,18 @@ test('look, ui and speed', () => {
   assert.equal(p.ui, false);
   assert.equal(p.speed, 0.25);
   assert.equal(parseParams('?src=a.glb&ui=true').ui, true);
+});
+
+test('scene and strict: a scene file read by the engine code, as --strict reads it', () => {
+  const p = parseParams('?scene=files/test_2_4.xml&t=3&strict=1');
+  assert.equal(p.scene, 'files/test_2_4.xml');
+  assert.equal(p.src, null);
+  assert.equal(p.time, 3);
+  assert.equal(p.strict, true);
+  assert.equal(parseParams('?scene=a.xml').strict, false);
+  assert.throws(() => parseParams('?scene='), /scene= is empty/);
+  assert.throws(() => parseParams('?scene=a.xml&src=a.glb'), /src= and scene= are both given/);
+  assert.throws(() => parseParams('?scene=a.xml&strict=yes'), { message: 'strict=yes is not 0 or 1' });
 });
 
 test('src keeps URL escapes decoded once', () => {
