@@ -101,6 +101,6 @@ add_test(NAME browser COMMAND browser_tests)
 set_tests_properties(browser PROPERTIES LABELS browser FIXTURES_REQUIRED browser TIMEOUT 900)
 # The web viewer's own logic in node (URL parameters, the static server); skips without node.
 add_test(NAME web_unit
-  COMMAND sh -c "command -v node >/dev/null || { echo 'node is not installed'; exit 77; }; exec node --test \"$0/params.test.mjs\" \"$0/serve.test.mjs\""
+  COMMAND sh -c "command -v node >/dev/null || { echo 'node is not installed'; exit 77; }; exec node --test \"$0/params.test.mjs\" \"$0/serve.test.mjs\" \"$0/scene-reader.test.mjs\""
           ${PROJECT_SOURCE_DIR}/web/test)
 set_tests_properties(web_unit PROPERTIES LABELS web SKIP_RETURN_CODE 77)

@@ -10,6 +10,12 @@
 // ctest runs this executable as one test (label `browser`). The npm packages come from the
 // browser_install fixture (scripts/npm-ci.sh into <build>/web and <build>/browser-driver).
 // The suite skips, saying why, where node or chromium is not installed.
+//
+// The same scenes are also read by the page itself (index.html?scene=...: the engine's scene
+// code compiled to WebAssembly, web/wasm) and compared with the same frames and thresholds; the
+// warnings the page lists equal the engine's, a broken scene's message is the engine's, and an
+// edit in the editor pane redraws. Those tests skip, saying why, where the module is not built
+// (no emscripten).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -93,6 +99,16 @@ std::string number(double t) {
   return text;
 }
 
+// The rows of `image` from `top` down.
+cg::Image below(const cg::Image& image, int top) {
+  cg::Image out;
+  out.width = image.width;
+  out.height = std::max(image.height - top, 0);
+  out.pixels.assign(image.pixels.begin() + static_cast<std::ptrdiff_t>(image.pixels.size() - std::size_t(out.height) * out.width * 4),
+                    image.pixels.end());
+  return out;
+}
+
 bool have(const std::string& program) {
   return cg::test::run_process({"/bin/sh", "-c", "command -v " + program + " >/dev/null"}).exit_code == 0;
 }
@@ -109,6 +125,11 @@ class Browser : public ::testing::Test {
     folder_ = cg::test::scratch_dir("browser");
     make_cases();
     if (!::testing::Test::HasFatalFailure()) make_variants();
+    if (!fs::exists(cg::test::binary_dir() + "/web/scene_reader.wasm"))
+      module_skip_ = "no scene module (scene_reader.wasm) beside the page: scripts/build.sh builds it where emscripten is "
+                     "installed (scripts/install-deps.sh installs it)";
+    else if (!::testing::Test::HasFatalFailure())
+      make_scene_inputs();
     if (!::testing::Test::HasFatalFailure()) run_browser();
   }
 
@@ -221,6 +242,57 @@ class Browser : public ::testing::Test {
                    R"(<translate x = "0.55" y = "0.2" z = "0.5" />)", 0);
   }
 
+  // What the page reads itself (?scene=): the demo with the files it names (scenes/demo/), the
+  // lenient set with its models (scenes/lenient/, each file's warnings and its --strict refusal
+  // by the engine recorded), and a scene with an XML error (scenes/broken/).
+  static void make_scene_inputs() {
+    const fs::path demo = fs::path(folder_) / "demo";
+    fs::create_directories(demo);
+    for (const auto& e : fs::directory_iterator(cg::test::binary_dir() + "/examples"))
+      if (e.is_regular_file()) fs::copy_file(e.path(), demo / e.path().filename());
+    for (const char* xml : {"solar.xml", "imported.xml"})
+      fs::copy_file(fs::path(cg::test::source_dir()) / "examples" / xml, demo / xml);
+    const std::string lenient = folder_ + "/lenient";
+    fs::create_directories(lenient);
+    for (const auto& m : std::vector<std::vector<std::string>>{
+             {"sphere", "1", "12", "8", "sphere.3d"}, {"box", "1", "1", "box.3d"}, {"plane", "1", "1", "plane.3d"},
+             {"cone", "1", "2", "8", "2", "cone.3d"}}) {
+      std::vector<std::string> argv = {CG_GENERATOR_EXE};
+      argv.insert(argv.end(), m.begin(), m.end());
+      run_ok(argv, lenient);
+    }
+    for (const char* name : kLenientScenes) {
+      fs::copy_file(cg::test::source_dir() + "/tests/data/lenient/" + name + ".xml", lenient + "/" + name + ".xml");
+      const auto r = cg::test::run_process({CG_ENGINE_EXE, std::string(name) + ".xml", "--export", std::string(name) + ".glb"}, lenient);
+      ASSERT_EQ(r.exit_code, 0) << name << ":\n" << r.err;
+      engine_warnings_[name] = lines(r.err);
+    }
+    strict_error_ = engine_error({CG_ENGINE_EXE, std::string(kLenientScenes[0]) + ".xml", "--strict", "--export", "x.glb"}, lenient);
+    fs::create_directories(folder_ + "/broken");
+    std::ofstream(folder_ + "/broken/broken.xml") << "<world>\n  <group>\n    <models>\n      <model file=\"box.3d\" < />\n"
+                                                     "    </models>\n  </group>\n</world>\n";
+    broken_error_ = engine_error({CG_ENGINE_EXE, "broken.xml", "--export", "x.glb"}, folder_ + "/broken");
+  }
+
+  static std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    for (std::size_t at = 0; at < text.size();) {
+      const std::size_t end = std::min(text.find('\n', at), text.size());
+      if (end > at) out.push_back(text.substr(at, end - at));
+      at = end + 1;
+    }
+    return out;
+  }
+
+  // The engine's one-line error for a run that must fail, without its "engine: " prefix.
+  static std::string engine_error(const std::vector<std::string>& argv, const std::string& cwd) {
+    const auto r = cg::test::run_process(argv, cwd);
+    EXPECT_EQ(r.exit_code, 1) << argv[1] << ":\n" << r.err;
+    const std::vector<std::string> all = lines(r.err);
+    const std::string last = all.empty() ? "" : all.back();
+    return last.starts_with("engine: ") ? last.substr(8) : last;
+  }
+
   static std::string page(const std::string& name, double t, const std::string& extra = "") {
     return "index.html?src=scenes/" + name + ".glb&t=" + number(t) + "&ui=0" + extra;
   }
@@ -237,6 +309,7 @@ class Browser : public ::testing::Test {
     for (const char* name : {"test_4_3", "test_4_6"})  // three.js's own look: same geometry, other colours
       if (!find(name).name.empty()) add(std::string(name) + "-three", page(name, 0.0, "&look=three"), true);
     add("missing-file", "index.html?src=scenes/no_such_file.glb&t=0", false);
+    if (module_skip_.empty()) add_scene_jobs(jobs, add);
     add("bad-time", "index.html?src=scenes/solar.glb&t=soon", false);
     if (!find("test_4_6").name.empty()) {  // a .gltf with its .bin and images dropped on the page
       add("dropped", "index.html?ui=0", true);
@@ -257,6 +330,47 @@ class Browser : public ::testing::Test {
     ASSERT_EQ(r.exit_code, 0) << "the browser run failed:\n" << r.out << r.err;
     results_ = nlohmann::json::parse(cg::read_file(folder_ + "/results.json"));
     ASSERT_EQ(results_.size(), jobs.size());
+  }
+
+  static std::string scene_page(const std::string& scene, double t, const std::string& extra = "") {
+    return "index.html?scene=scenes/" + scene + "&t=" + number(t) + "&ui=0" + extra;
+  }
+
+  // The pages of scenes read by the page itself: each case's scene (key NAME-scene), the lenient
+  // set (lenient-NAME), one of them with strict=1, the broken and the imported scene, and
+  // test_2_4 edited twice in the editor pane: the ring 0.2 up (the engine's test_2_4-moved
+  // frame), then a model that does not exist (an error; the picture stays).
+  template <typename Add>
+  static void add_scene_jobs(nlohmann::json& jobs, Add add) {
+    for (const Case& c : cases_)
+      add(c.name + "-scene", scene_page(c.demo ? "demo/solar.xml" : c.name + ".xml", c.t), true);
+    for (const char* name : kLenientScenes) add(std::string("lenient-") + name, scene_page(std::string("lenient/") + name + ".xml", 0), false);
+    add("lenient-strict", scene_page(std::string("lenient/") + kLenientScenes[0] + ".xml", 0, "&strict=1"), false);
+    add("broken", scene_page("broken/broken.xml", 0), false);
+    add("imported", scene_page("demo/imported.xml", 0), false);
+    if (!find("test_2_4").name.empty()) {
+      add("edited", scene_page("test_2_4.xml", 0), false);
+      jobs.back()["edits"] = {
+          {{"from", R"(<translate x="0" y="1" z="0" />)"}, {"to", R"(<translate x="0" y="1.2" z="0" />)"},
+           {"screenshot", browser_png("edited-moved")}},
+          {{"from", "<models>"}, {"to", R"(<models><model file="no_such_model.3d" />)"},
+           {"screenshot", browser_png("edited-broken")}}};
+      // The engine's message for that broken edit, read where the page read it (beside its models).
+      std::string xml = cg::read_file(find("test_2_4").scene);
+      for (const auto& e : jobs.back()["edits"]) {
+        const std::string from = e["from"], to = e["to"];
+        xml.replace(xml.find(from), from.size(), to);
+      }
+      fs::create_directories(folder_ + "/edit-check");
+      std::ofstream(folder_ + "/edit-check/test_2_4.xml") << xml;
+      for (const auto& f : fs::directory_iterator(folder_))
+        if (f.path().extension() == ".3d") fs::copy_file(f.path(), folder_ + "/edit-check/" + f.path().filename().string());
+      edit_error_ = engine_error({CG_ENGINE_EXE, "test_2_4.xml", "--export", "x.glb"}, folder_ + "/edit-check");
+    }
+  }
+
+  static void scene_skip_check() {
+    if (!module_skip_.empty()) GTEST_SKIP() << module_skip_;
   }
 
   static const nlohmann::json& result(const std::string& key) { return results_.at(job_of_.at(key)); }
@@ -310,8 +424,14 @@ class Browser : public ::testing::Test {
         << variant << " passes against " << name << "'s browser frame: the comparison does not bite";
   }
 
+  static constexpr const char* kLenientScenes[] = {"decimal_commas", "bright_colours", "light_spellings",
+                                                   "missing_closing_tag", "placeholders"};
+
   static std::string folder_;
   static std::string skip_reason_;
+  static std::string module_skip_;
+  static std::map<std::string, std::vector<std::string>> engine_warnings_;
+  static std::string strict_error_, broken_error_, edit_error_;
   static std::vector<Case> cases_;
   static nlohmann::json results_;
   static std::map<std::string, std::size_t> job_of_;
@@ -320,6 +440,9 @@ class Browser : public ::testing::Test {
 
 std::string Browser::folder_;
 std::string Browser::skip_reason_;
+std::string Browser::module_skip_;
+std::map<std::string, std::vector<std::string>> Browser::engine_warnings_;
+std::string Browser::strict_error_, Browser::broken_error_, Browser::edit_error_;
 std::vector<Case> Browser::cases_;
 nlohmann::json Browser::results_;
 std::map<std::string, std::size_t> Browser::job_of_;
@@ -385,6 +508,84 @@ TEST_F(Browser, a_dropped_gltf_with_its_files_opens) {
   const nlohmann::json& r = result("dropped");
   ASSERT_EQ(r["title"], "test_4_6.gltf — cg-toolchain viewer") << log_of(r);
   EXPECT_TRUE(matches("dropped", engine_png("test_4_6", 0.0), c, 0.0, "test_4_6 dropped as .gltf", true));
+}
+
+// The page reads each scene itself (?scene=, the engine's code in WebAssembly) and draws the
+// engine's frame, by the same thresholds as the export's .glb.
+TEST_F(Browser, scene_read_in_the_page_solar_demo_at_30_s) {
+  scene_skip_check();
+  const Case& c = find("solar");
+  EXPECT_TRUE(matches("solar-scene", engine_png("solar", c.t), c, c.t, "solar ?scene=", true));
+}
+
+TEST_F(Browser, scene_read_in_the_page_staff_scenes_of_phases_2_3_4) {
+  scene_skip_check();
+  if (find("test_2_4").name.empty()) GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir();
+  for (const char* name : {"test_2_4", "test_3_1", "test_4_3", "test_4_5", "test_4_6"}) {
+    const Case& c = find(name);
+    EXPECT_TRUE(matches(c.name + "-scene", engine_png(c.name, c.t), c, c.t, c.name + " ?scene=", true))
+        << name << " read by the page does not match the engine's frame (the table below)";
+  }
+}
+
+TEST_F(Browser, scene_read_in_the_page_one_frame_later_fails_it) {
+  scene_skip_check();
+  const Case& c = find("solar");
+  EXPECT_FALSE(matches("solar-scene", engine_png("solar", c.t + kFrame), c, c.t + kFrame, "solar ?scene= +1 frame", false));
+}
+
+TEST_F(Browser, scene_read_in_the_page_lists_the_engines_warnings) {
+  scene_skip_check();
+  for (const char* name : kLenientScenes) {
+    const nlohmann::json& r = result(std::string("lenient-") + name);
+    ASSERT_EQ(r["title"], "ready") << r["page"] << ":\n" << log_of(r);
+    EXPECT_FALSE(engine_warnings_.at(name).empty()) << name;
+    EXPECT_EQ(r["warnings"].get<std::vector<std::string>>(), engine_warnings_.at(name)) << name;
+  }
+}
+
+TEST_F(Browser, scene_read_in_the_page_with_strict_1_refuses_as_engine_strict) {
+  scene_skip_check();
+  EXPECT_EQ(result("lenient-strict")["title"], "error: " + strict_error_);
+}
+
+TEST_F(Browser, a_broken_scene_read_in_the_page_shows_the_engines_file_line_message) {
+  scene_skip_check();
+  EXPECT_TRUE(broken_error_.starts_with("broken.xml:4: ")) << broken_error_;
+  EXPECT_EQ(result("broken")["title"], "error: " + broken_error_);
+}
+
+TEST_F(Browser, a_ply_model_read_in_the_page_says_assimp_is_not_there) {
+  scene_skip_check();
+  const std::string title = result("imported")["title"];
+  EXPECT_TRUE(title.starts_with("error: imported.xml:76: ")) << title;
+  EXPECT_NE(title.find("assimp, which the web page does not hold"), std::string::npos) << title;
+}
+
+// An edit in the editor pane redraws (the engine's frame of the edited scene, not the old one),
+// keeping the camera and time; a broken edit shows the engine's message and keeps the picture.
+TEST_F(Browser, an_edit_in_the_editor_pane_changes_the_picture) {
+  scene_skip_check();
+  const Case& c = find("test_2_4");
+  if (c.name.empty()) GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir();
+  const nlohmann::json& r = result("edited");
+  ASSERT_EQ(r["title"], "ready") << log_of(r);
+  ASSERT_EQ(r["edits"].size(), 2u) << log_of(r);
+  const nlohmann::json& moved = r["edits"][0];
+  ASSERT_EQ(moved["title"], "ready") << log_of(r);
+  std::printf("edit redrawn in %.2f s (including the editor's 0.25 s pause)\n", moved["seconds"].get<double>());
+  EXPECT_LT(moved["seconds"].get<double>(), 1.0);
+  const cg::Image after = cg::read_image(browser_png("edited-moved"));
+  EXPECT_TRUE(passes(score(after, cg::read_image(engine_png("test_2_4-moved", 0))), c)) << "the edit is not drawn";
+  EXPECT_FALSE(passes(score(after, cg::read_image(engine_png("test_2_4", 0))), c)) << "the picture did not change";
+  const nlohmann::json& broken = r["edits"][1];
+  EXPECT_EQ(broken["title"], "error: " + edit_error_);
+  EXPECT_TRUE(edit_error_.starts_with("test_2_4.xml:")) << edit_error_;
+  // The last good picture stays (below the message line at the top).
+  const cg::Image kept = cg::read_image(browser_png("edited-broken"));
+  const Score s = score(below(kept, 60), below(after, 60));
+  EXPECT_GE(s.iou, 0.999) << describe(s);
+  EXPECT_LE(s.colour, 0.01) << describe(s);
 }
 
 }  // namespace

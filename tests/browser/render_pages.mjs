@@ -10,11 +10,16 @@
 //   "mounts": [{ "prefix": "/scenes/", "dir": "..." }],   more folders under the server
 //   "results": where to write the results (JSON),
 //   "timeout_s": how long one page may take to say "ready" or "error: ..." in its title,
+//   "poll_ms": how often the title is looked at (default 100; a page's "seconds" are that precise),
 //   "jobs": [{ "page": "index.html?src=scenes/x.glb&t=2&ui=0", "width": 400, "height": 300,
 //              "screenshot": "x.png" (optional),
 //              "drop": ["scenes/x.gltf", "scenes/x.bin"] (optional: files the page fetches and
-//                      that are then dropped on it, as a person drags them from a file manager) }] }
-// Results: [{ "page", "title", "seconds", "screenshot", "log": [console lines] }], one a job, in
+//                      that are then dropped on it, as a person drags them from a file manager),
+//              "edits": [{ "from": "y=\"1\"", "to": "y=\"2\"", "screenshot": "x-edited.png" }]
+//                      (optional: once the page is ready, each replaces text in the editor pane's
+//                      scene XML in turn, as typing does, and waits for the page's new title) }] }
+// Results: [{ "page", "title", "seconds", "screenshot", "log": [console lines], "warnings": [the
+// page's list of load warnings], "edits": [{ "title", "seconds", "screenshot" }] }], one a job, in
 // order. Exit status: 0 when every page reached a title ("ready" or "error: ..."; the test judges
 // which was expected), 1 when one timed out or the browser failed, 2 bad arguments.
 //
@@ -34,6 +39,15 @@ function chromiumPath() {
   } catch {
     throw new Error('chromium is not installed (scripts/install-deps.sh installs it)');
   }
+}
+
+// Runs in the page: replaces `from` by `to` in the editor pane, as typing does.
+function edit(from, to) {
+  const editor = document.getElementById('editor');
+  if (!editor.value.includes(from)) throw new Error(`the editor does not hold ${from}`);
+  editor.value = editor.value.split(from).join(to);
+  document.title = 'editing';
+  editor.dispatchEvent(new Event('input'));
 }
 
 // Runs in the page: fetches `urls` and drops them on the window as files.
@@ -91,18 +105,34 @@ async function main() {
           await page.evaluate(drop, job.drop);
           await page.waitForFunction(
             () => document.title.endsWith(' — cg-toolchain viewer') || document.title.startsWith('error:'),
-            { timeout, polling: 100 });
+            { timeout, polling: spec.poll_ms ?? 100 });
         } else {
           await page.waitForFunction(() => document.title === 'ready' || document.title.startsWith('error:'), {
             timeout,
-            polling: 100,
+            polling: spec.poll_ms ?? 100,
           });
         }
         result.title = await page.title();
         result.seconds = (Date.now() - started) / 1000;
+        result.warnings = await page.evaluate(() => [...document.querySelectorAll('#warnings li')].map((li) => li.textContent));
         if (job.screenshot) {
           await page.screenshot({ path: job.screenshot, type: 'png' });
           result.screenshot = job.screenshot;
+        }
+        result.edits = [];
+        for (const e of job.edits ?? []) {
+          const begun = Date.now();
+          await page.evaluate(edit, e.from, e.to);
+          await page.waitForFunction(() => document.title === 'ready' || document.title.startsWith('error:'), {
+            timeout,
+            polling: 20,
+          });
+          const done = { title: await page.title(), seconds: (Date.now() - begun) / 1000, screenshot: null };
+          if (e.screenshot) {
+            await page.screenshot({ path: e.screenshot, type: 'png' });
+            done.screenshot = e.screenshot;
+          }
+          result.edits.push(done);
         }
       } catch (error) {
         result.title = `timeout or failure: ${error.message}`;
