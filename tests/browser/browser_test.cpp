@@ -573,17 +573,17 @@ TEST_F(Browser, an_edit_in_the_editor_pane_changes_the_picture) {
   ASSERT_EQ(r["edits"].size(), 2u) << log_of(r);
   const nlohmann::json& moved = r["edits"][0];
   ASSERT_EQ(moved["title"], "ready") << log_of(r);
+  // Timed, not judged (tests assert no wall-clock times): docs/web.md has the figures.
   std::printf("edit redrawn in %.2f s (including the editor's 0.25 s pause)\n", moved["seconds"].get<double>());
-  EXPECT_LT(moved["seconds"].get<double>(), 1.0);
   const cg::Image after = cg::read_image(browser_png("edited-moved"));
   EXPECT_TRUE(passes(score(after, cg::read_image(engine_png("test_2_4-moved", 0))), c)) << "the edit is not drawn";
   EXPECT_FALSE(passes(score(after, cg::read_image(engine_png("test_2_4", 0))), c)) << "the picture did not change";
   const nlohmann::json& broken = r["edits"][1];
   EXPECT_EQ(broken["title"], "error: " + edit_error_);
   EXPECT_TRUE(edit_error_.starts_with("test_2_4.xml:")) << edit_error_;
-  // The last good picture stays (below the message line at the top).
+  // The last good picture stays (below the message, three lines at the top at this width).
   const cg::Image kept = cg::read_image(browser_png("edited-broken"));
-  const Score s = score(below(kept, 60), below(after, 60));
+  const Score s = score(below(kept, 100), below(after, 100));
   EXPECT_GE(s.iou, 0.999) << describe(s);
   EXPECT_LE(s.colour, 0.01) << describe(s);
 }

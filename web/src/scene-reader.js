@@ -7,8 +7,8 @@
 // dropped ones). Which files a scene needs is learnt from the module itself: every path it looked
 // for and did not find during a read is fetched, and the read is tried again, until it succeeds
 // or asks for nothing new (then its error is the engine's, e.g. `model file "x.3d" not found`).
-// The `file="..."` values of the XML are fetched up front, so that a scene usually reads at the
-// first or second try.
+// The `file="..."` values of the XML are fetched up front (and NAME.3d.indexed where NAME.3d is
+// missing), so that a scene usually reads at the first try.
 //
 // Layout: a scene at FS path /site/files/a/NAME.xml is read with /site/files/a as the working
 // directory and NAME.xml as its name, as a person runs `engine NAME.xml` beside their files, so
@@ -151,7 +151,13 @@ export class SceneReader {
     };
     await fetchAll([path]);
     const xml = this.text(path);
-    if (xml !== null) await fetchAll(namedFiles(xml).map((name) => resolvePath(dirname(path), name)));
+    if (xml !== null) {
+      const named = namedFiles(xml).map((name) => resolvePath(dirname(path), name));
+      await fetchAll(named);
+      // A model NAME.3d may exist only as NAME.3d.indexed (the engine looks there next): asked
+      // for now, not after a read that fails for it.
+      await fetchAll(named.filter((p) => !this.has(p) && /\.3d$/i.test(p)).map((p) => `${p}.indexed`));
+    }
     for (;;) {
       const result = this.readOnce(path, strict);
       if (result.glb || !(await fetchAll(result.missing))) return result;
