@@ -337,7 +337,8 @@ class Browser : public ::testing::Test {
   }
 
   // The pages of scenes read by the page itself: each case's scene (key NAME-scene), the lenient
-  // set (lenient-NAME), one of them with strict=1, the broken and the imported scene, and
+  // set (lenient-NAME), one of them with strict=1, the broken and the imported scene, test_4_6
+  // dropped with its files, and
   // test_2_4 edited twice in the editor pane: the ring 0.2 up (the engine's test_2_4-moved
   // frame), then a model that does not exist (an error; the picture stays).
   template <typename Add>
@@ -348,6 +349,14 @@ class Browser : public ::testing::Test {
     add("lenient-strict", scene_page(std::string("lenient/") + kLenientScenes[0] + ".xml", 0, "&strict=1"), false);
     add("broken", scene_page("broken/broken.xml", 0), false);
     add("imported", scene_page("demo/imported.xml", 0), false);
+    if (!find("test_4_6").name.empty()) {  // test_4_6.xml with its models and textures dropped on the page
+      add("scene-dropped", "index.html?ui=0", true);
+      nlohmann::json files = {"scenes/test_4_6.xml"};
+      for (const auto& e : fs::directory_iterator(folder_))
+        if (const std::string f = e.path().filename().string(); f.ends_with(".3d") || f.ends_with(".3d.indexed") || f.ends_with(".jpg"))
+          files.push_back("scenes/" + f);
+      jobs.back()["drop"] = files;
+    }
     if (!find("test_2_4").name.empty()) {
       add("edited", scene_page("test_2_4.xml", 0), false);
       jobs.back()["edits"] = {
@@ -560,6 +569,16 @@ TEST_F(Browser, a_ply_model_read_in_the_page_says_assimp_is_not_there) {
   const std::string title = result("imported")["title"];
   EXPECT_TRUE(title.starts_with("error: imported.xml:76: ")) << title;
   EXPECT_NE(title.find("assimp, which the web page does not hold"), std::string::npos) << title;
+}
+
+// Dropping a scene with its models and textures (no scene=) reads and draws it as a URL would.
+TEST_F(Browser, a_dropped_scene_with_its_files_is_read_in_the_page) {
+  scene_skip_check();
+  const Case& c = find("test_4_6");
+  if (c.name.empty()) GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir();
+  const nlohmann::json& r = result("scene-dropped");
+  ASSERT_EQ(r["title"], "test_4_6.xml — cg-toolchain viewer") << log_of(r);
+  EXPECT_TRUE(matches("scene-dropped", engine_png("test_4_6", 0.0), c, 0.0, "test_4_6.xml dropped", true));
 }
 
 // An edit in the editor pane redraws (the engine's frame of the edited scene, not the old one),

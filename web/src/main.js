@@ -1,7 +1,10 @@
-// The page's entry: reads the URL parameters, opens the file they name, and reports through
-// document.title for scripts (docs/web.md, "URL parameters"):
-//   "ready"       the file is loaded and its frame (at t=, when given) is on the screen;
-//   "error: ..."  the parameters, the file or WebGL failed; the same text is shown on the page;
+// The page's entry: reads the URL parameters, opens the file they name (a .glb or .gltf, or a
+// scene .xml read by the engine's code: scene-page.js), and reports through document.title for
+// scripts (docs/web.md, "URL parameters"):
+//   "ready"       the file is loaded and its frame (at t=, when given) is on the screen; also
+//                 after an edit in the editor pane is drawn;
+//   "error: ..."  the parameters, the file or WebGL failed, or the scene (or an edit of it) does
+//                 not read: the engine's message; the same text is shown on the page;
 //   "NAME — cg-toolchain viewer"  a file opened or dropped by hand is on the screen.
 import { Viewer } from './viewer.js';
 import { wireControls, pickMain } from './controls.js';

@@ -90,9 +90,13 @@ export class ScenePage {
   async #open(source) {
     this.source = source;
     this.say(`reading ${basename(source.path)} …`);
-    const glb = await this.#read();
-    this.editor.value = this.reader.text(source.path) ?? '';
-    this.editor.hidden = false;
+    let glb;
+    try {
+      glb = await this.#read();
+    } finally {  // a scene that does not read is still there to mend in the editor
+      this.editor.value = this.reader.text(source.path) ?? '';
+      this.editor.hidden = false;
+    }
     await this.viewer.load({ main: new File([glb], basename(source.path)), others: [] });
     this.say('');
   }
@@ -100,7 +104,9 @@ export class ScenePage {
   // Reads the current scene; resolves to its .glb bytes, or rejects with the engine's error.
   async #read() {
     const { path, fetchFile, tried } = this.source;
+    const begun = performance.now();
     const result = await this.reader.read(path, { strict: this.strict, fetchFile, tried });
+    console.info(`${basename(path)} read in ${Math.round(performance.now() - begun)} ms`);
     this.#listWarnings(result.warnings);
     if (result.error) throw new Error(result.error);
     return result.glb;
