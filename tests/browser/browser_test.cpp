@@ -425,6 +425,15 @@ class Browser : public ::testing::Test {
         << name << " at t = " << c.t << " does not match the engine's frame (the table below)";
   }
 
+  // Files dropped on the page (job `key`) show `shown` in the title and test_4_6's engine frame.
+  static void check_dropped(const std::string& key, const std::string& shown, const std::string& label) {
+    const Case& c = find("test_4_6");
+    if (c.name.empty()) GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir();
+    const nlohmann::json& r = result(key);
+    ASSERT_EQ(r["title"], shown + " — cg-toolchain viewer") << log_of(r);
+    EXPECT_TRUE(matches(key, engine_png("test_4_6", 0.0), c, 0.0, label, true));
+  }
+
   // The comparison bites: `variant`'s engine frame must fail against case `name`'s browser frame.
   static void check_fails(const std::string& name, const std::string& variant, double t) {
     const Case& c = find(name);
@@ -512,11 +521,7 @@ TEST_F(Browser, a_bad_time_parameter_is_an_error_in_the_title) {
 
 // Dropping a .gltf with its .bin and images on the page (no src=) opens it as a URL would.
 TEST_F(Browser, a_dropped_gltf_with_its_files_opens) {
-  const Case& c = find("test_4_6");
-  if (c.name.empty()) GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir();
-  const nlohmann::json& r = result("dropped");
-  ASSERT_EQ(r["title"], "test_4_6.gltf — cg-toolchain viewer") << log_of(r);
-  EXPECT_TRUE(matches("dropped", engine_png("test_4_6", 0.0), c, 0.0, "test_4_6 dropped as .gltf", true));
+  check_dropped("dropped", "test_4_6.gltf", "test_4_6 dropped as .gltf");
 }
 
 // The page reads each scene itself (?scene=, the engine's code in WebAssembly) and draws the
@@ -574,11 +579,7 @@ TEST_F(Browser, a_ply_model_read_in_the_page_says_assimp_is_not_there) {
 // Dropping a scene with its models and textures (no scene=) reads and draws it as a URL would.
 TEST_F(Browser, a_dropped_scene_with_its_files_is_read_in_the_page) {
   scene_skip_check();
-  const Case& c = find("test_4_6");
-  if (c.name.empty()) GTEST_SKIP() << "the staff's scenes are not at " << cg::test::official_dir();
-  const nlohmann::json& r = result("scene-dropped");
-  ASSERT_EQ(r["title"], "test_4_6.xml — cg-toolchain viewer") << log_of(r);
-  EXPECT_TRUE(matches("scene-dropped", engine_png("test_4_6", 0.0), c, 0.0, "test_4_6.xml dropped", true));
+  check_dropped("scene-dropped", "test_4_6.xml", "test_4_6.xml dropped");
 }
 
 // An edit in the editor pane redraws (the engine's frame of the edited scene, not the old one),
