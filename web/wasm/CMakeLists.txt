@@ -109,7 +109,9 @@ add_executable(scene_reader
 set_source_files_properties(${CG_TINYXML2_SOURCE}/tinyxml2.cpp ${root}/common/src/stb_decoder.cpp
   ${root}/common/src/import/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 target_include_directories(scene_reader PRIVATE ${root}/common/include ${root}/engine
-  ${CMAKE_BINARY_DIR}/generated ${CG_TINYXML2_SOURCE} ${links})
+  ${CMAKE_BINARY_DIR}/generated)
+# The libraries' headers are not ours to warn about either (GLM's volatile use under C++20).
+target_include_directories(scene_reader SYSTEM PRIVATE ${CG_TINYXML2_SOURCE} ${links})
 target_compile_definitions(scene_reader PRIVATE GLM_FORCE_SILENT_WARNINGS GLM_ENABLE_EXPERIMENTAL FMT_HEADER_ONLY)
 # C++ exceptions carry the engine's messages (UserError): emscripten turns catching off unless asked.
 target_compile_options(scene_reader PRIVATE -Wall -Wextra -fexceptions)
