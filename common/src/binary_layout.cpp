@@ -2,7 +2,6 @@
 // when the layout is named (nothing in such a file says how wide its vertices are).
 #include "binary_layout.hpp"
 
-#include <bit>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -17,7 +16,9 @@ namespace {
 float little_endian_float(const unsigned char* p) {
   std::uint32_t bits = static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
                        static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
-  return std::bit_cast<float>(bits);
+  float value;  // memcpy, not std::bit_cast: the web module's libc++ 14 lacks it
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
 }
 
 }  // namespace

@@ -59,11 +59,17 @@ add_executable(scene_reader
   ${root}/common/src/text.cpp
   ${root}/common/src/error.cpp
   ${root}/common/src/input_file.cpp
+  ${root}/common/src/inputs_read.cpp
+  ${root}/common/src/pipe_write.cpp
   ${root}/common/src/output_file.cpp
   ${root}/common/src/float_text.cpp
   ${root}/common/src/model_write.cpp
   ${root}/common/src/model_read.cpp
   ${root}/common/src/obj_read.cpp
+  ${root}/common/src/layout_scan.cpp
+  ${root}/common/src/layout_fit.cpp
+  ${root}/common/src/layout_read.cpp
+  ${root}/common/src/binary_layout.cpp
   ${root}/common/src/patch.cpp
   ${root}/common/src/catmull_rom.cpp
   ${root}/common/src/image.cpp
@@ -80,6 +86,7 @@ add_executable(scene_reader
   ${root}/common/src/import/import.cpp
   ${root}/common/src/import/import_parts.cpp
   ${root}/common/src/import/gltf_import.cpp
+  ${root}/common/src/import/gltf_json_limits.cpp
   ${root}/common/src/import/tinygltf_impl.cpp
   # engine/: scene files, animation, the glTF export
   ${root}/engine/scene/loader.cpp

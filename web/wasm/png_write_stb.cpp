@@ -21,7 +21,7 @@ void append(void* user, void* data, int length) {
 
 }  // namespace
 
-void encode_png(const Image& image, std::vector<std::uint8_t>& png) {
+void encode_png(const Image& image, std::vector<std::uint8_t>& png, PngEffort) {
   png.clear();
   if (stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.pixels.data(), image.width * 4) == 0)
     throw std::runtime_error("PNG encoding failed");
