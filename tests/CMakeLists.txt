@@ -77,7 +77,7 @@ set_tests_properties(imgui_backend_sources_plain_gzipped_or_missing PROPERTIES L
 add_test(NAME gltf_validator_install
   COMMAND ${CMAKE_COMMAND} -DDEST=${PROJECT_BINARY_DIR}/gltf-validator
           -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator/install.cmake)
-set_tests_properties(gltf_validator_install PROPERTIES FIXTURES_SETUP gltf_validator LABELS gltf)
+set_tests_properties(gltf_validator_install PROPERTIES FIXTURES_SETUP gltf_tools LABELS gltf)
 # Independent players of the exports (tests/player, tests/gltf/player_test.cpp): three.js's
 # AnimationMixer in node (pinned by its own lock file, installed by the gltf_player_install
 # fixture) and, where it is installed, Blender's importer run headless, each compared with the
@@ -85,7 +85,9 @@ set_tests_properties(gltf_validator_install PROPERTIES FIXTURES_SETUP gltf_valid
 add_executable(world_matrices player/world_matrices.cpp)
 target_link_libraries(world_matrices PRIVATE cg_engine_core)
 add_test(NAME gltf_player_install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/player/install.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(gltf_player_install PROPERTIES FIXTURES_SETUP gltf_player LABELS gltf)
+# One fixture for both installs: a list of fixtures does not survive gtest_discover_tests'
+# PROPERTIES (it is split into words, and the properties after it are lost).
+set_tests_properties(gltf_player_install PROPERTIES FIXTURES_SETUP gltf_tools LABELS gltf)
 file(GLOB gltf_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gltf/*_test.cpp)
 add_executable(gltf_tests ${gltf_sources})
 target_link_libraries(gltf_tests PRIVATE cg_test_fixtures GTest::gtest_main)
@@ -93,7 +95,7 @@ target_compile_definitions(gltf_tests PRIVATE CG_GENERATOR_EXE="$<TARGET_FILE:ge
   CG_ENGINE_EXE="$<TARGET_FILE:engine>" CG_WORLD_MATRICES_EXE="$<TARGET_FILE:world_matrices>")
 add_dependencies(gltf_tests generator engine world_matrices example_models)
 gtest_discover_tests(gltf_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS gltf FIXTURES_REQUIRED "gltf_validator;gltf_player" TIMEOUT 600)
+  PROPERTIES LABELS gltf FIXTURES_REQUIRED gltf_tools TIMEOUT 600)
 
 # The web viewer (web/) in headless Chromium, each screenshot compared with the engine's frame of
 # the same scene, time and size. The fixture installs three.js and puppeteer-core from their lock
