@@ -2,7 +2,8 @@
 # The web page's time to the demo's first frame in headless Chromium, two ways, in turn (A B A B,
 # one browser, one page after another): A opens index.html?scene=files/solar.xml (the scene
 # module reads the XML and its files in the page, then draws), B opens the engine's export of the
-# same scene (?src=files/solar.glb). Each time is from the page's navigation to its title saying
+# same scene in the layout the module writes (?src=files/solar.glb, --export-animation loops).
+# Each time is from the page's navigation to its title saying
 # "ready" (the frame on the screen), looked at every 10 ms. Prints each round, the medians, and
 # the median of the pair ratios A/B with their spread (min-max). One warm-up page of each first.
 # Needs scripts/build.sh's build (the engine and the scene module) and the browser test's npm
@@ -20,7 +21,7 @@ trap 'rm -rf "$work"' EXIT
 mkdir "$work/files"
 find "$build/examples" -maxdepth 1 -type f -exec cp {} "$work/files/" \;
 cp "$root/examples/solar.xml" "$work/files/"
-(cd "$work/files" && "$build/engine/engine" solar.xml --export solar.glb >/dev/null)
+(cd "$work/files" && "$build/engine/engine" solar.xml --export solar.glb --export-animation loops >/dev/null)
 node - "$work" "$build" "$rounds" <<'JS'
 const [work, build, rounds] = process.argv.slice(2);
 const fs = require('node:fs');
