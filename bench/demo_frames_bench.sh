@@ -6,16 +6,8 @@
 # wall time) and for the frames alone (99 / the difference of the two medians).
 # Usage: bench/demo_frames_bench.sh [build-folder] [rounds]   (defaults: build, 5)
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
-build=$(cd "${1:-$root/build}" && pwd)
-rounds=${2:-5}
-engine=$build/engine/engine
-[ -x "$engine" ] && [ -x "$build/bench/in_turn" ] || { echo "demo_frames_bench: build first" >&2; exit 1; }
-[ -e "$build/examples/planet.3d" ] || { echo "demo_frames_bench: no demo models in $build/examples" >&2; exit 1; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$build/examples"  # the demo's models resolve through the working directory
-scene=$root/examples/solar.xml
+source "$(dirname "$0")/demo_bench_setup.sh"
+demo_bench_setup demo_frames_bench "$@"
 table=$("$build/bench/in_turn" --rounds "$rounds" \
   "frames100=$engine $scene --headless --frames 100 --fps 25 --time 0 --curves --output $work/solar.png" \
   "frames1=$engine $scene --headless --frames 1 --fps 25 --time 0 --curves --output $work/one.png")

@@ -11,16 +11,8 @@
 # with min-max).
 # Usage: [OLD_ENGINE=PATH] bench/export_bench.sh [build-folder] [rounds]   (defaults: build, 5)
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
-build=$(cd "${1:-$root/build}" && pwd)
-rounds=${2:-5}
-engine=$build/engine/engine
-[ -x "$engine" ] && [ -x "$build/bench/in_turn" ] || { echo "export_bench: build first" >&2; exit 1; }
-[ -e "$build/examples/planet.3d" ] || { echo "export_bench: no demo models in $build/examples" >&2; exit 1; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$build/examples"  # the demo's models resolve through the working directory
-scene=$root/examples/solar.xml
+source "$(dirname "$0")/demo_bench_setup.sh"
+demo_bench_setup export_bench "$@"
 commands=()
 removes=(--remove "$work/cycle.glb" --remove "$work/loops.glb")
 if [ -n "${OLD_ENGINE:-}" ]; then
