@@ -4,8 +4,8 @@
 // the seeds use), then the engine's input guard over the result.
 // Contract under test: load_scene throws cg::UserError or returns a Scene with the invariants of
 // engine/scene/scene.hpp, every mesh keeping those of cg/mesh.hpp and every texture within
-// cg/image.hpp's limits; warnings stay capped (kMaxWarnings and one count line) and each is one
-// line.
+// cg/image.hpp's limits; warnings stay capped (kMaxWarnings, one a kind of assumption, and one
+// count line) and each is one line.
 #include <unistd.h>
 
 #include <cstdint>
@@ -34,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const cg::scene::MeshAsset& m : scene.meshes) cg::fuzz::check_mesh(m.mesh);
   for (const cg::scene::TextureAsset& t : scene.textures)
     CG_FUZZ_CHECK(t.image.pixels.size() == static_cast<std::size_t>(t.image.width) * t.image.height * 4);
-  CG_FUZZ_CHECK(scene.warnings.size() <= cg::scene::kMaxWarnings + 1);
+  CG_FUZZ_CHECK(scene.warnings.size() <= cg::scene::kMaxWarnings + cg::scene::kAssumptionKinds + 1);
   for (const std::string& w : scene.warnings) CG_FUZZ_CHECK(w.find('\n') == std::string::npos);
   const cg::engine::RunInputs inputs(scene, "");
   CG_FUZZ_CHECK(inputs.input_named(path) == "the scene file");

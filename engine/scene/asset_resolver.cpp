@@ -16,8 +16,9 @@ namespace cg::scene {
 
 namespace fs = std::filesystem;
 
-AssetResolver::AssetResolver(const std::string& scene_file, const LoadOptions& options, Scene& scene)
-    : scene_dir_(fs::path(scene_file).parent_path().string()), options_(options), scene_(scene) {}
+AssetResolver::AssetResolver(const std::string& scene_file, const LoadOptions& options, Scene& scene,
+                             const LoadContext& ctx)
+    : scene_dir_(fs::path(scene_file).parent_path().string()), options_(options), scene_(scene), ctx_(ctx) {}
 
 std::vector<std::string> AssetResolver::candidates(const std::string& name, bool model) const {
   std::vector<std::string> spellings{name};
@@ -106,7 +107,7 @@ std::size_t AssetResolver::mesh(const std::string& name, const SourcePos& where,
     ModelReading read = read_model_file_as(asset.path, layout.empty() ? options_.model_layout : layout);
     asset.mesh = std::move(read.mesh);
     asset.bounds = bounds_of(asset.mesh);
-    if (!read.note.empty()) scene_.warnings.push_back(where.str() + ": warning: " + read.note);
+    if (!read.note.empty()) ctx_.add_warning(where.str() + ": warning: " + read.note);
   });
 }
 
@@ -140,7 +141,7 @@ std::vector<AssetResolver::ModelPart> AssetResolver::model_parts(const std::stri
     } catch (const UserError& e) {
       throw UserError(where, "model " + cg::quoted(name) + ": " + e.what());
     }
-    for (const std::string& w : model.warnings) scene_.warnings.push_back(where.str() + ": " + w);
+    for (const std::string& w : model.warnings) ctx_.add_warning(where.str() + ": " + w);
     std::vector<int> textures;  // per imported texture: its index in Scene::textures, or -1
     for (import::Texture& t : model.textures) {
       if (t.file.empty()) {
@@ -150,7 +151,7 @@ std::vector<AssetResolver::ModelPart> AssetResolver::model_parts(const std::stri
       }
       std::error_code ec;
       if (!fs::is_regular_file(t.file, ec)) {
-        scene_.warnings.push_back(where.str() + ": warning: model " + cg::quoted(name) + " names the texture " +
+        ctx_.add_warning(where.str() + ": warning: model " + cg::quoted(name) + " names the texture " +
                                   cg::quoted(t.file) + ", which does not exist; drawn without it");
         textures.push_back(-1);
         continue;

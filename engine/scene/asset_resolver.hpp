@@ -12,14 +12,16 @@
 #include <vector>
 
 #include "cg/error.hpp"
+#include "scene/load_context.hpp"
 #include "scene/scene.hpp"
 
 namespace cg::scene {
 
 class AssetResolver {
  public:
-  // `scene` must outlive the resolver; its meshes and textures are appended to.
-  AssetResolver(const std::string& scene_file, const LoadOptions& options, Scene& scene);
+  // `scene` and `ctx` must outlive the resolver; the scene's meshes and textures are appended to,
+  // and what the files' readers warn of goes through ctx (under its cap on warnings).
+  AssetResolver(const std::string& scene_file, const LoadOptions& options, Scene& scene, const LoadContext& ctx);
 
   // Index into Scene::meshes of the model file named `name` at `where`, reading it the first
   // time. Throws UserError at `where` when no candidate exists (listing every place looked in)
@@ -65,6 +67,7 @@ class AssetResolver {
   std::string scene_dir_;
   LoadOptions options_;
   Scene& scene_;
+  const LoadContext& ctx_;
   Cache meshes_;
   Cache textures_;
   std::vector<std::vector<ModelPart>> imported_;  // indexed like the Cache entries below

@@ -6,13 +6,15 @@
 
 namespace cg::scene {
 
-void LoadContext::warn(int line, const std::string& what) const {
+void LoadContext::warn(int line, const std::string& what) const { add_warning(at(line).str() + ": warning: " + what); }
+
+void LoadContext::add_warning(std::string full) const {
   if (!warnings) return;
   if (warnings->size() >= kMaxWarnings) {
     ++warnings_dropped;
     return;
   }
-  warnings->push_back(at(line).str() + ": warning: " + what);
+  warnings->push_back(std::move(full));
 }
 
 void LoadContext::assume(Assumption kind, int line, const std::string& refusal, const std::string& reading) const {

@@ -30,6 +30,9 @@ struct LoadContext {
   SourcePos at(const tinyxml2::XMLElement& e) const { return at(e.GetLineNum()); }
   // Appends "file:line: warning: what" (the first kMaxWarnings; later ones are counted).
   void warn(int line, const std::string& what) const;
+  // Appends a warning already written in full ("where: warning: what"), under the same cap: for
+  // warnings about the files the scene names, which speak of the place that names them.
+  void add_warning(std::string full) const;
   // An assumption of `kind` at `line`. Strict: throws UserError "file:line: refusal". Otherwise
   // the first of its kind warns "file:line: warning: refusal; reading" and later ones are
   // counted, for finish_warnings to add "(and N more like it)".

@@ -151,7 +151,7 @@ Scene parse_scene(const std::string& text, const std::string& path, const LoadOp
   for (const XMLElement* e = root->NextSiblingElement(); e; e = e->NextSiblingElement())
     ctx.warn(e->GetLineNum(), "element " + tag(*e) + " after the root " + tag(*root) + " ignored");
 
-  AssetResolver assets(path, options, scene);
+  AssetResolver assets(path, options, scene, ctx);
   try {
     read_root(*root, ctx, assets, scene);
   } catch (const UserError& e) {

@@ -62,6 +62,22 @@ TEST_F(SceneLimits, warnings_past_ten_are_counted_in_one_line) {
   EXPECT_EQ(parse_scene(world(std::string(unknown, 0, 11 * 10)), file_).warnings.size(), 10u);
 }
 
+TEST_F(SceneLimits, notes_on_the_models_it_names_share_the_cap) {
+  // Each model file in another group's layout adds a note of how it was read: a scene naming 25
+  // of them still gives ten warnings and one count line.
+  std::string models;
+  for (int i = 0; i < 25; ++i) {
+    const std::string name = "legacy" + std::to_string(i) + ".3d";
+    std::ofstream(dir_ + "/" + name) << "3\n0 0 0\n1 0 0\n0 1 0\n";
+    models += "<model file=\"" + name + "\"/>\n";
+  }
+  const Scene s = parse_scene("<world>\n<group>\n<models>\n" + models + "</models>\n</group>\n</world>\n", file_);
+  ASSERT_EQ(s.meshes.size(), 25u);
+  ASSERT_EQ(s.warnings.size(), kMaxWarnings + 1);
+  EXPECT_THAT(s.warnings[0], HasSubstr(file_ + ":4: warning: read "));
+  EXPECT_EQ(s.warnings[10], file_ + ": warning: \u2026 and 15 more warnings");
+}
+
 TEST_F(SceneLimits, attributes_past_the_cap_are_cut_and_named_without_moving_lines) {
   std::string many = "<translate x=\"1\" y=\"2\" z=\"3\"";
   for (int i = 0; i < 1000; ++i) many += (i == 500 ? "\n a" : " a") + std::to_string(i) + "=\"v\"";
