@@ -178,21 +178,59 @@ std::size_t locate(const Channel& c, double t, double& s) {
   return k;
 }
 
-// The largest deviation from the engine between the keys of `c`.
-double measure(const Channel& c, const Engine& engine, int points) {
+// How far apart two unit rotations are, as the tangent of half the angle between them: a measure
+// that grows with the angle (angle_degrees is 2 atan of it), cheap enough for every measured point.
+double half_angle_tangent(const glm::dquat& a, const glm::dquat& b) {
+  const glm::dquat d = glm::conjugate(a) * b;
+  return glm::length(glm::dvec3(d.x, d.y, d.z)) / std::abs(d.w);
+}
+
+double degrees_of_half_angle_tangent(double tangent) { return glm::degrees(2.0 * std::atan(tangent)); }
+
+// The largest distance between a translation channel and the engine at `points` points between
+// consecutive keys.
+double measure_translation(const Channel& c, const Engine& engine, int points) {
   double worst = 0.0;
   for (std::size_t k = 0; k + 1 < c.times.size(); ++k) {
     const double t0 = c.times[k], t1 = c.times[k + 1];
     for (int j = 1; j <= points; ++j) {
       const double s = static_cast<double>(j) / (points + 1);
-      const double t = t0 + s * (t1 - t0);
-      const double e = c.path == Path::kTranslation
-                           ? glm::length(translation_in(c, k, s) - engine.position(t))
-                           : rotation_gap(value4(c, k), value4(c, k + 1), s, engine.rotation(t));
-      worst = std::max(worst, e);
+      worst = std::max(worst, glm::length(translation_in(c, k, s) - engine.position(t0 + s * (t1 - t0))));
     }
   }
   return worst;
+}
+
+// The largest angle, in degrees, between the engine and either player of a rotation channel
+// (slerp, and the normalised lerp of components) at `points` points between consecutive keys.
+// The same figure as rotation_gap at each point, with the slerp's angle between the keys taken
+// once an interval.
+double measure_rotation(const Channel& c, const Engine& engine, int points) {
+  double worst = 0.0;  // as a half-angle tangent
+  for (std::size_t k = 0; k + 1 < c.times.size(); ++k) {
+    const double t0 = c.times[k], t1 = c.times[k + 1];
+    const glm::dquat a = value4(c, k);
+    glm::dquat b = value4(c, k + 1);
+    if (glm::dot(a, b) < 0.0) b = -b;
+    const double cosine = std::min(glm::dot(a, b), 1.0);
+    const double theta = std::acos(cosine), sine = std::sin(theta);
+    for (int j = 1; j <= points; ++j) {
+      const double s = static_cast<double>(j) / (points + 1);
+      const glm::dquat want = engine.rotation(t0 + s * (t1 - t0));
+      const glm::dquat lerped = glm::normalize(a * (1.0 - s) + b * s);
+      // Where the keys are this close, slerp and the normalised lerp agree to rounding.
+      const glm::dquat slerped =
+          sine > 1e-6 ? glm::normalize(a * (std::sin((1.0 - s) * theta) / sine) + b * (std::sin(s * theta) / sine))
+                      : lerped;
+      worst = std::max({worst, half_angle_tangent(slerped, want), half_angle_tangent(lerped, want)});
+    }
+  }
+  return degrees_of_half_angle_tangent(worst);
+}
+
+// The largest deviation from the engine between the keys of `c`.
+double measure(const Channel& c, const Engine& engine, int points) {
+  return c.path == Path::kTranslation ? measure_translation(c, engine, points) : measure_rotation(c, engine, points);
 }
 
 // Rotation keys at `fractions` of each lap. Each key holds the engine's rotation at its time as
