@@ -289,6 +289,23 @@ class Converter {
   std::map<unsigned, int> materials_;
 };
 
+// Sets each mesh's mPrimitiveTypes to the kinds of face it holds (1 index: point, 2: line, 3:
+// triangle, more: polygon), as assimp's post-processing steps assume it says; a face of no
+// vertices, which a loader may leave behind and those steps abort on, is refused. The scene is the
+// importer's, which those steps change in place anyway.
+void restate_primitive_types(const aiScene& scene, const std::string& name) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    aiMesh& mesh = *scene.mMeshes[m];
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const unsigned n = mesh.mFaces[f].mNumIndices;
+      if (n == 0) fail(name, "a face has no vertices");
+      types |= n == 1 ? aiPrimitiveType_POINT : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE : aiPrimitiveType_POLYGON;
+    }
+    mesh.mPrimitiveTypes = types;
+  }
+}
+
 }  // namespace
 
 Model read_with_assimp(std::span<const std::uint8_t> bytes, Format format, const std::string& name) {
@@ -315,12 +332,16 @@ Model read_with_assimp(std::span<const std::uint8_t> bytes, Format format, const
   auto* io = new FolderIO(fs::path(name).parent_path().string());
   importer.SetIOHandler(io);  // the importer owns it
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFileFromMemory(
-      bytes.data(), bytes.size(),
-      aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-          aiProcess_ValidateDataStructure,
-      hint);
+  // Read and validated first; the post-processing runs once each mesh's primitive types say what
+  // its faces are (assimp's triangulation aborts the process where a loader claimed polygons it
+  // does not have).
+  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), aiProcess_ValidateDataStructure, hint);
   if (io->problem()) throw *io->problem();
+  if (scene) {
+    restate_primitive_types(*scene, name);
+    scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_GenSmoothNormals |
+                                         aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  }
   if (!scene) {
     std::string reason = importer.GetErrorString();
     std::replace(reason.begin(), reason.end(), '\n', ' ');

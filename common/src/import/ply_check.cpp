@@ -1,8 +1,9 @@
-// The structure of a PLY file, checked before assimp reads it: the header parses, and the body
+// The structure of a PLY file, checked before assimp reads it: the header is text and parses, and the body
 // holds exactly the elements the header promises (binary: every value and list within the file;
 // text: every value a number, every list as long as its count), without allocating per element.
 #include "ply_check.hpp"
 
+#include <cstdio>
 #include <cstring>
 #include <string_view>
 #include <vector>
@@ -91,6 +92,12 @@ void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
     line_start = line_end + 1;
     const std::vector<std::string_view> w = words(line);
     auto bad = [&](const std::string& why) { fail(name + ":" + std::to_string(line_number), why); };
+    for (const char c : line)
+      if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') {
+        char code[8];
+        std::snprintf(code, sizeof code, "0x%02X", static_cast<unsigned char>(c));
+        bad(std::string("the header holds the control byte ") + code + ": a PLY header is text (binary data before end_header?)");
+      }
     if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "format") {
       if (w.size() < 2) bad("format needs ascii, binary_little_endian or binary_big_endian");

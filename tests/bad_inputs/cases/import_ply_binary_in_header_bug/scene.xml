@@ -1,0 +1,7 @@
+<world>
+  <group>
+    <models>
+      <model file="m.ply"/>
+    </models>
+  </group>
+</world>
