@@ -172,6 +172,18 @@ bool looks_like_obj(std::string_view line) {
   return false;
 }
 
+// True when `first` is a "#" comment and the first line after the comments starts with a number:
+// another group's layout with a comment on top, not OBJ. Reads on from `first` in `r` (`first` is
+// not used once `r` has moved: a streaming reader's lines live in its buffer).
+bool comments_before_numbers(LineReader& r, std::string_view first) {
+  std::string_view line = trim(first);
+  while (!line.empty() && line[0] == '#')
+    if (r.next(line)) line = trim(line);
+    else return false;
+  const char c = line.empty() ? ' ' : line[0];
+  return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
+}
+
 // Where the lines come from: each call gives a reader at the file's first byte (a layout of
 // another group's is read twice: once to fit it, once to parse it).
 using OpenReader = std::function<LineReader&()>;
@@ -231,6 +243,7 @@ ModelReading read_other_layout(const OpenReader& open, const std::string& name,
   {
     LineReader& r = open();  // from the start again: the caller's reader is replaced
     r.skip_bom();
+    r.skip_comments();
     std::string_view line;
     r.next(line);
     plans = ml::fit_layouts(ml::scan_shape(r, line), choice, miss);
@@ -247,6 +260,7 @@ ModelReading read_other_layout(const OpenReader& open, const std::string& name,
     try {
       LineReader& r = open();
       r.skip_bom();
+      r.skip_comments();
       Mesh mesh = ml::read_layout(r, plan);
       read.emplace_back(plan, std::move(mesh));
     } catch (const UserError& e) {
@@ -271,8 +285,8 @@ ModelReading read_other_layout(const OpenReader& open, const std::string& name,
   return out;
 }
 
-// Any form: ours (#cg3d header) and OBJ by their first line, everything else by the whole
-// file's shape (layouts.hpp). `layout` is a name from model_layout_names(), or empty.
+// Any form: ours (#cg3d header) and OBJ by their first line (where it is a "#" comment, by the
+// first line after the comments), everything else by the whole file's shape (layouts.hpp). `layout` is a name from model_layout_names(), or empty.
 // `total_size` (the whole text's bytes) is known once `open` has been called.
 ModelReading parse_lines(const OpenReader& open, const std::uint64_t& total_size, const std::string& name,
                          std::string_view layout) {
@@ -283,7 +297,16 @@ ModelReading parse_lines(const OpenReader& open, const std::uint64_t& total_size
   const std::string_view t = trim(first);
   if (t.substr(0, kMagic.size()) == kMagic) return {parse_cg3d(r, t, total_size), {}};
   if (layout == "ours") r.fail("layout \"ours\" needs the #cg3d header on the first line");
-  if (layout == "obj" || (layout.empty() && looks_like_obj(first))) return {parse_obj(r, first), {}};
+  if (layout == "obj" || (layout.empty() && looks_like_obj(first))) {
+    if (layout == "obj" || t[0] != '#') return {parse_obj(r, first), {}};
+    // A comment first: OBJ unless numbers follow the comments. Either way `r` has read on.
+    if (!comments_before_numbers(r, first)) {
+      LineReader& again = open();
+      again.skip_bom();
+      again.next(first);
+      return {parse_obj(again, first), {}};
+    }
+  }
   std::optional<model_layouts::LayoutChoice> choice;
   if (!layout.empty()) {
     choice = model_layouts::choice_for_name(layout);

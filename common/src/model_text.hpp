@@ -40,15 +40,20 @@ class LineReader {
     refill();
   }
 
-  // Next line that is not blank; false at end of text.
+  // Next line that is not blank (nor, once skip_comments() is called, a "#" comment); false at
+  // end of text.
   bool next(std::string_view& line) {
     while (take_line(line)) {
       ++line_;
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      if (!trim(line).empty()) return true;
+      const std::string_view t = trim(line);
+      if (!t.empty() && !(skip_comments_ && t[0] == '#')) return true;
     }
     return false;
   }
+  // From now on, lines whose first character (after blanks) is '#' are passed over as blank
+  // ones: for the layouts of other groups, where such a line is a comment, never data.
+  void skip_comments() { skip_comments_ = true; }
   // Skips a UTF-8 byte-order mark at the very start (reading on until three bytes are there: a
   // block may be smaller than the mark).
   void skip_bom() {
@@ -124,6 +129,7 @@ class LineReader {
   std::size_t size_ = 0;
   std::size_t pos_ = 0;
   int line_ = 0;
+  bool skip_comments_ = false;
 };
 
 // Fields separated by spaces, tabs or commas.

@@ -7,6 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <glm/glm.hpp>
+
 #include "cg/error.hpp"
 #include "cg/model_io.hpp"
 #include "support/layout_writers.hpp"
@@ -99,6 +101,29 @@ TEST(ModelLayouts, ours_and_obj_are_read_as_before_without_a_note) {
   // A #cg3d header wins over a named layout.
   const std::string ours = "#cg3d version=1 layout=triangles vertices=3 triangles=1 attributes=position\n0 0 0\n1 0 0\n0 1 0\n";
   EXPECT_EQ(cg::parse_model_as(ours, "m.3d", "nine").mesh.triangle_count(), 1u);
+}
+
+TEST(ModelLayouts, comments_on_top_of_numbers_are_another_layout_and_comments_above_obj_keywords_obj) {
+  // Comment lines anywhere in another group's layout are skipped, in memory and in small blocks;
+  // the lines keep their numbers for messages.
+  const std::string commented = "# sphere 1 10 10\n# written by our generator\n3\n0 0 0\n# middle\n1 0 0\n0 1 0\n";
+  const cg::ModelReading read = cg::parse_model_as(commented, "c.3d", {});
+  EXPECT_EQ(read.note, "read c.3d as \"count, then x y z lines\" (3 vertices)");
+  ASSERT_EQ(read.mesh.vertices.size(), 3u);
+  EXPECT_EQ(read.mesh.vertices[1].position, glm::vec3(1, 0, 0));
+  const std::string dir = cg::test::scratch_dir("model_layouts_comments");
+  std::ofstream(dir + "/c.3d", std::ios::binary) << commented;
+  for (const std::size_t block : {1u, 3u, 64u})
+    EXPECT_EQ(cg::read_model_file(dir + "/c.3d", block).vertices.size(), 3u) << block;
+  EXPECT_THAT(error_of("# top\n3\n0 0 0\n1 0 0\n0 1 x\n"), HasSubstr("m.3d:5: "));
+  // Comments above OBJ statements, or with nothing after them, are OBJ as before.
+  const std::string obj = "# made by blender\n\n# two\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  EXPECT_EQ(cg::parse_model_as(obj, "o.3d", {}).note, "");
+  EXPECT_EQ(cg::parse_model_as(obj, "o.3d", {}).mesh.triangle_count(), 1u);
+  std::ofstream(dir + "/o.3d", std::ios::binary) << obj;
+  for (const std::size_t block : {1u, 5u, 64u})
+    EXPECT_EQ(cg::read_model_file(dir + "/o.3d", block).triangle_count(), 1u) << block;
+  EXPECT_EQ(error_of("# only a comment\n"), "m.3d:1: OBJ file has no faces");
 }
 
 TEST(ModelLayouts, indices_that_fit_both_bases_are_refused_naming_both_layouts) {
