@@ -192,6 +192,8 @@ class Browser : public ::testing::Test {
         cases_.push_back({name, dir + "/" + name + ".xml", dir, t, name == "test_4_6", false});
       }
     }
+    write_obj_case(dir);
+    cases_.push_back({"obj_box", dir + "/obj_box.xml", dir, 0.0, false, false});
     for (const Case& c : cases_) {
       // As scripts/serve-web.sh exports for the page: one animation a period, all played together.
       run_ok({CG_ENGINE_EXE, c.scene, "--export", dir + "/" + c.name + ".glb", "--export-animation", "loops",
@@ -203,6 +205,27 @@ class Browser : public ::testing::Test {
       fs::create_directories(dir + "/gltf");
       run_ok({CG_ENGINE_EXE, find("test_4_6").scene, "--export", dir + "/gltf/test_4_6.gltf"}, dir);
     }
+  }
+
+  // A lit box as an OBJ file of quads with face normals and a material library (whose red the
+  // scene's <color> overrides, in the engine as in the page, which does not read it).
+  static void write_obj_case(const std::string& dir) {
+    std::ofstream(dir + "/obj_box.mtl") << "newmtl red\nKd 1 0 0\n";
+    std::ofstream obj(dir + "/obj_box.obj");
+    obj << "# a unit box, written by hand\nmtllib obj_box.mtl\no box\n";
+    for (int i = 0; i < 8; ++i) obj << "v " << (i & 1 ? 0.5 : -0.5) << ' ' << (i & 2 ? 0.5 : -0.5) << ' ' << (i & 4 ? 0.5 : -0.5) << "\n";
+    obj << "vn 1 0 0\nvn -1 0 0\nvn 0 1 0\nvn 0 -1 0\nvn 0 0 1\nvn 0 0 -1\nusemtl red\n"
+           "f 2//1 4//1 8//1 6//1\nf 1//2 5//2 7//2 3//2\nf 3//3 7//3 8//3 4//3\n"
+           "f 1//4 2//4 6//4 5//4\nf 5//5 6//5 8//5 7//5\nf 1//6 3//6 4//6 2//6\n";
+    std::ofstream(dir + "/obj_box.xml")
+        << "<world>\n  <window width=\"400\" height=\"300\" />\n"
+           "  <camera>\n    <position x=\"2\" y=\"1.6\" z=\"2.6\" />\n    <lookAt x=\"0\" y=\"0\" z=\"0\" />\n"
+           "    <up x=\"0\" y=\"1\" z=\"0\" />\n    <projection fov=\"50\" near=\"0.1\" far=\"100\" />\n  </camera>\n"
+           "  <lights>\n    <light type=\"directional\" dirx=\"0.4\" diry=\"1\" dirz=\"0.7\" />\n  </lights>\n"
+           "  <group>\n    <transform>\n      <rotate angle=\"20\" x=\"0\" y=\"1\" z=\"0\" />\n    </transform>\n"
+           "    <models>\n      <model file=\"obj_box.obj\">\n        <color>\n"
+           "          <diffuse R=\"60\" G=\"140\" B=\"220\" />\n          <ambient R=\"40\" G=\"40\" B=\"40\" />\n"
+           "        </color>\n      </model>\n    </models>\n  </group>\n</world>\n";
   }
 
   // The engine's frame of case `name`'s scene with every `from` replaced by `to`, at t.
@@ -570,6 +593,20 @@ TEST_F(Browser, a_broken_scene_read_in_the_page_shows_the_engines_file_line_mess
   EXPECT_TRUE(broken_error_.starts_with("broken.xml:4: ")) << broken_error_;
   EXPECT_EQ(result("broken")["title"], "error: " + broken_error_);
 }
+
+// OBJ without assimp: the page's own OBJ reader draws what the engine draws through assimp, and
+// says that the material library was not read.
+TEST_F(Browser, an_obj_model_read_in_the_page_draws_as_the_engine_draws_it) {
+  scene_skip_check();
+  const Case& c = find("obj_box");
+  EXPECT_TRUE(matches("obj_box-scene", engine_png("obj_box", 0.0), c, 0.0, "obj_box ?scene=", true));
+  const std::vector<std::string> warnings = result("obj_box-scene")["warnings"].get<std::vector<std::string>>();
+  ASSERT_EQ(warnings.size(), 1u) << log_of(result("obj_box-scene"));
+  EXPECT_NE(warnings[0].find("its materials (mtllib, usemtl) are not read by the web page"), std::string::npos) << warnings[0];
+  EXPECT_TRUE(warnings[0].starts_with("obj_box.xml:17: ")) << warnings[0];
+}
+
+TEST_F(Browser, an_obj_model_exported_by_the_engine_opens_in_the_page) { check_case("obj_box"); }
 
 TEST_F(Browser, a_ply_model_read_in_the_page_says_assimp_is_not_there) {
   scene_skip_check();

@@ -1,7 +1,7 @@
 # The web page's scene module: the engine's GL-free rooms (the scene loader, animation, the model
 # and patch readers, the glTF writer) compiled to WebAssembly with emscripten, with one entry
-# point (scene_module.cpp). No GL, GLUT or assimp: the formats the engine reads through assimp
-# (PLY, STL, OBJ) get a message instead (no_assimp.cpp).
+# point (scene_module.cpp). No GL, GLUT or assimp: OBJ is read by the project's own OBJ reader
+# without its materials, PLY and STL get a message instead (no_assimp.cpp).
 #
 # Configured by scripts/build-wasm.sh (emcmake cmake -S web/wasm ...), never by the project's own
 # CMakeLists.txt: it needs emscripten's toolchain. Inputs:
