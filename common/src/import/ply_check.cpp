@@ -61,28 +61,56 @@ std::uint64_t read_count(const std::uint8_t* p, int size, bool is_signed, bool b
   return v;
 }
 
-}  // namespace
+enum class Encoding { kAscii, kLittle, kBig };
 
-void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
-  const std::string_view all(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  if (all.substr(0, 3) != "ply" || all.size() < 4 || (all[3] != '\n' && all[3] != '\r'))
-    fail(name, "not a PLY file (it does not start with \"ply\")");
-  // The header ends at a line that is exactly "end_header" (a CR before its newline allowed).
-  std::size_t end = std::string_view::npos;
+struct Header {
+  Encoding encoding = Encoding::kAscii;
+  std::vector<Element> elements;
+  std::size_t body = 0;         // the body's first byte
+  std::uint64_t vertices = 0;   // the vertex element's count
+};
+
+// Where the header ends: after a line that is exactly "end_header" (a CR before its newline
+// allowed), within its first MiB.
+std::size_t header_end(std::string_view all, const std::string& name) {
   for (std::size_t at = all.find("\nend_header"); at != std::string_view::npos && at < (1u << 20);
        at = all.find("\nend_header", at + 1)) {
     const std::size_t after = at + 11;
-    if (after < all.size() && (all[after] == '\n' || (all[after] == '\r' && after + 1 < all.size() && all[after + 1] == '\n'))) {
-      end = at + 1;
-      break;
-    }
+    if (after < all.size() && (all[after] == '\n' || (all[after] == '\r' && after + 1 < all.size() && all[after + 1] == '\n')))
+      return at + 1;
   }
-  if (end == std::string_view::npos) fail(name, "PLY header has no end_header line");
-  const std::size_t body = all.find('\n', end) + 1;
+  fail(name, "PLY header has no end_header line");
+}
 
-  enum { kAscii, kLittle, kBig } format = kAscii;
+// A "property ..." line's words, in element `element`; `bad` throws at the line.
+template <typename Bad>
+Property read_property(const std::vector<std::string_view>& w, const std::string& element, const Bad& bad) {
+  Property p;
+  if (w.size() == 5 && w[1] == "list") {
+    p.count_size = type_size(w[2]);
+    p.count_signed = w[2][0] != 'u';
+    p.size = type_size(w[3]);
+    p.item_signed = w[3][0] != 'u';
+    p.vertex_indices = element == "face" && (w[4] == "vertex_indices" || w[4] == "vertex_index");
+    if (p.vertex_indices && (w[3] == "float" || w[3] == "double" || w[3] == "float32" || w[3] == "float64"))
+      bad("vertex indices must be integers");
+    if (p.count_size == 0 || p.count_size == 8 || p.size == 0) bad("list property needs an integer count type and a value type");
+  } else if (w.size() == 3) {
+    p.size = type_size(w[1]);
+    if (p.size == 0) bad("unknown property type " + quoted(w[1]));
+  } else {
+    bad("property needs a type and a name");
+  }
+  return p;
+}
+
+Header read_header(std::string_view all, const std::string& name) {
+  if (all.substr(0, 3) != "ply" || all.size() < 4 || (all[3] != '\n' && all[3] != '\r'))
+    fail(name, "not a PLY file (it does not start with \"ply\")");
+  const std::size_t end = header_end(all, name);
+  Header h;
+  h.body = all.find('\n', end) + 1;
   bool have_format = false;
-  std::vector<Element> elements;
   std::size_t line_start = all.find('\n') + 1;
   int line_number = 1;
   while (line_start < end) {
@@ -101,97 +129,84 @@ void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
     if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "format") {
       if (w.size() < 2) bad("format needs ascii, binary_little_endian or binary_big_endian");
-      if (w[1] == "ascii") format = kAscii;
-      else if (w[1] == "binary_little_endian") format = kLittle;
-      else if (w[1] == "binary_big_endian") format = kBig;
+      if (w[1] == "ascii") h.encoding = Encoding::kAscii;
+      else if (w[1] == "binary_little_endian") h.encoding = Encoding::kLittle;
+      else if (w[1] == "binary_big_endian") h.encoding = Encoding::kBig;
       else bad("unknown PLY format " + quoted(w[1]));
       have_format = true;
     } else if (w[0] == "element") {
       if (w.size() != 3) bad("element needs a name and a count");
       const auto count = parse_int(w[2]);
       if (!count || *count < 0) bad("element count " + quoted(w[2]) + " is not a count");
-      elements.push_back({std::string(w[1]), static_cast<std::uint64_t>(*count), {}});
+      h.elements.push_back({std::string(w[1]), static_cast<std::uint64_t>(*count), {}});
     } else if (w[0] == "property") {
-      if (elements.empty()) bad("property before any element");
-      Property p;
-      if (w.size() == 5 && w[1] == "list") {
-        p.count_size = type_size(w[2]);
-        p.count_signed = w[2][0] != 'u';
-        p.size = type_size(w[3]);
-        p.item_signed = w[3][0] != 'u';
-        p.vertex_indices = elements.back().name == "face" && (w[4] == "vertex_indices" || w[4] == "vertex_index");
-        if (p.vertex_indices && (w[3] == "float" || w[3] == "double" || w[3] == "float32" || w[3] == "float64"))
-          bad("vertex indices must be integers");
-        if (p.count_size == 0 || p.count_size == 8 || p.size == 0)
-          bad("list property needs an integer count type and a value type");
-      } else if (w.size() == 3) {
-        p.size = type_size(w[1]);
-        if (p.size == 0) bad("unknown property type " + quoted(w[1]));
-      } else {
-        bad("property needs a type and a name");
-      }
-      elements.back().properties.push_back(p);
+      if (h.elements.empty()) bad("property before any element");
+      h.elements.back().properties.push_back(read_property(w, h.elements.back().name, bad));
     } else {
       bad("unknown header line " + quoted(w[0]));
     }
   }
   if (!have_format) fail(name, "PLY header has no format line");
-  std::uint64_t vertices = 0;
-  for (const Element& e : elements)
-    if (e.name == "vertex") vertices = e.count;
-  auto check_index = [&](long long index, const Element& e) {
-    if (index < 0 || static_cast<std::uint64_t>(index) >= vertices)
-      fail(name, "a " + e.name + " names vertex " + std::to_string(index) + ", out of range (the file has " +
-                     std::to_string(vertices) + " vertices)");
-  };
+  for (const Element& e : h.elements)
+    if (e.name == "vertex") h.vertices = e.count;
+  return h;
+}
 
-  if (format == kAscii) {
-    // Every value a number; lists as long as their counts say. Tokens are walked in place.
-    std::size_t i = body;
-    auto token = [&](std::string_view& t) {
-      while (i < all.size() && std::isspace(static_cast<unsigned char>(all[i]))) ++i;
-      std::size_t j = i;
-      while (j < all.size() && !std::isspace(static_cast<unsigned char>(all[j]))) ++j;
-      t = all.substr(i, j - i);
-      i = j;
-      return !t.empty();
-    };
-    for (const Element& e : elements) {
-      // Each value takes two bytes at least ("0 "): a count beyond that is a lie.
-      if (!e.properties.empty() && e.count > (all.size() - body) / (2 * e.properties.size()))
-        fail(name, "element " + e.name + " claims " + std::to_string(e.count) + " entries, more than the file holds");
-      for (std::uint64_t k = 0; k < e.count; ++k)
-        for (const Property& p : e.properties) {
-          std::string_view t;
-          if (!token(t)) fail(name, "PLY file ends early in element " + e.name + " (truncated?)");
-          std::uint64_t items = 1;
-          if (p.count_size) {
-            const auto n = parse_int(t);
-            if (!n || *n < 0) fail(name, "list count " + quoted(t) + " in element " + e.name + " is not a count");
-            items = static_cast<std::uint64_t>(*n);
-            if (items > all.size()) fail(name, "a list in element " + e.name + " claims more values than the file holds");
-            if (p.vertex_indices && items < 3) fail(name, "a face needs at least three vertices, one has " + std::to_string(items));
-          } else if (!parse_double(t)) {
-            fail(name, "value " + quoted(t) + " in element " + e.name + " is not a finite number");
-          }
-          if (!p.count_size) continue;
-          for (std::uint64_t v = 0; v < items; ++v) {
-            if (!token(t)) fail(name, "PLY file ends early in a list of element " + e.name + " (truncated?)");
-            if (!parse_double(t)) fail(name, "value " + quoted(t) + " in element " + e.name + " is not a finite number");
-            if (p.vertex_indices) {
-              const auto index = parse_int(t);
-              if (!index) fail(name, "vertex index " + quoted(t) + " in element " + e.name + " is not an integer");
-              check_index(*index, e);
-            }
+void check_index(long long index, const Element& e, const Header& h, const std::string& name) {
+  if (index < 0 || static_cast<std::uint64_t>(index) >= h.vertices)
+    fail(name, "a " + e.name + " names vertex " + std::to_string(index) + ", out of range (the file has " +
+                   std::to_string(h.vertices) + " vertices)");
+}
+
+// Text: every value a number; lists as long as their counts say. Tokens are walked in place.
+void check_text_body(std::string_view all, const Header& h, const std::string& name) {
+  std::size_t i = h.body;
+  auto token = [&](std::string_view& t) {
+    while (i < all.size() && std::isspace(static_cast<unsigned char>(all[i]))) ++i;
+    std::size_t j = i;
+    while (j < all.size() && !std::isspace(static_cast<unsigned char>(all[j]))) ++j;
+    t = all.substr(i, j - i);
+    i = j;
+    return !t.empty();
+  };
+  for (const Element& e : h.elements) {
+    // Each value takes two bytes at least ("0 "): a count beyond that is a lie.
+    if (!e.properties.empty() && e.count > (all.size() - h.body) / (2 * e.properties.size()))
+      fail(name, "element " + e.name + " claims " + std::to_string(e.count) + " entries, more than the file holds");
+    for (std::uint64_t k = 0; k < e.count; ++k)
+      for (const Property& p : e.properties) {
+        std::string_view t;
+        if (!token(t)) fail(name, "PLY file ends early in element " + e.name + " (truncated?)");
+        std::uint64_t items = 1;
+        if (p.count_size) {
+          const auto n = parse_int(t);
+          if (!n || *n < 0) fail(name, "list count " + quoted(t) + " in element " + e.name + " is not a count");
+          items = static_cast<std::uint64_t>(*n);
+          if (items > all.size()) fail(name, "a list in element " + e.name + " claims more values than the file holds");
+          if (p.vertex_indices && items < 3) fail(name, "a face needs at least three vertices, one has " + std::to_string(items));
+        } else if (!parse_double(t)) {
+          fail(name, "value " + quoted(t) + " in element " + e.name + " is not a finite number");
+        }
+        if (!p.count_size) continue;
+        for (std::uint64_t v = 0; v < items; ++v) {
+          if (!token(t)) fail(name, "PLY file ends early in a list of element " + e.name + " (truncated?)");
+          if (!parse_double(t)) fail(name, "value " + quoted(t) + " in element " + e.name + " is not a finite number");
+          if (p.vertex_indices) {
+            const auto index = parse_int(t);
+            if (!index) fail(name, "vertex index " + quoted(t) + " in element " + e.name + " is not an integer");
+            check_index(*index, e, h, name);
           }
         }
-    }
-    return;
+      }
   }
-  // Binary: walk the values without reading them, checking each step stays inside the file.
+}
+
+// Binary: walk the values without reading them, checking each step stays inside the file.
+void check_binary_body(std::span<const std::uint8_t> bytes, const Header& h, const std::string& name) {
+  const bool big_endian = h.encoding == Encoding::kBig;
   const std::uint64_t size = bytes.size();
-  std::uint64_t at = body;
-  for (const Element& e : elements) {
+  std::uint64_t at = h.body;
+  for (const Element& e : h.elements) {
     std::uint64_t least = 0;
     for (const Property& p : e.properties) least += static_cast<std::uint64_t>(p.count_size ? p.count_size : p.size);
     if (least == 0 && e.count > 0) fail(name, "element " + e.name + " has entries but no properties");
@@ -207,7 +222,7 @@ void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
         }
         if (size - at < static_cast<std::uint64_t>(p.count_size)) fail(name, "PLY file ends early in element " + e.name);
         bool negative = false;
-        const std::uint64_t items = read_count(bytes.data() + at, p.count_size, p.count_signed, format == kBig, negative);
+        const std::uint64_t items = read_count(bytes.data() + at, p.count_size, p.count_signed, big_endian, negative);
         at += static_cast<std::uint64_t>(p.count_size);
         if (negative) fail(name, "a list in element " + e.name + " has a negative count");
         if (items > (size - at) / static_cast<std::uint64_t>(p.size))
@@ -216,14 +231,23 @@ void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
           fail(name, "a face needs at least three vertices, one has " + std::to_string(items));
         if (p.vertex_indices)
           for (std::uint64_t v = 0; v < items; ++v) {
-            bool negative = false;
+            bool negative_index = false;
             const std::uint64_t raw = read_count(bytes.data() + at + v * static_cast<std::uint64_t>(p.size), p.size,
-                                                 p.item_signed, format == kBig, negative);
-            check_index(negative ? -1 : static_cast<long long>(raw), e);
+                                                 p.item_signed, big_endian, negative_index);
+            check_index(negative_index ? -1 : static_cast<long long>(raw), e, h, name);
           }
         at += items * static_cast<std::uint64_t>(p.size);
       }
   }
+}
+
+}  // namespace
+
+void check_ply(std::span<const std::uint8_t> bytes, const std::string& name) {
+  const std::string_view all(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  const Header header = read_header(all, name);
+  if (header.encoding == Encoding::kAscii) check_text_body(all, header, name);
+  else check_binary_body(bytes, header, name);
 }
 
 }  // namespace cg::import::detail
