@@ -14,9 +14,11 @@ namespace cg::model_text {
 
 inline constexpr std::string_view kMagic = "#cg3d";
 inline constexpr int kFormatVersion = 1;
-// No line of a model file is longer (an OBJ polygon of 50 000 corners fits); a longer one means
-// the file is something else, and reading on would hold it all in memory.
-inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
+// No line of a model file is longer: the layout that writes every number on one line holds about
+// 1.6 million numbers of 10 characters in it (half a million positions; the staff scenes' teapot
+// takes 1.1 MiB). A longer one means the file is something else, and reading on would hold it all in
+// memory.
+inline constexpr std::size_t kMaxLineBytes = std::size_t{16} << 20;
 
 // What a file with NUL bytes is told when no layout is named: binary, and a headerless binary file
 // of floats cannot be told, because nothing in it says whether a vertex takes 12 bytes (x y z) or

@@ -75,11 +75,7 @@ TEST(StaffScenesInEveryLayout, draw_the_same_pixels_as_with_our_models) {
   for (std::size_t k = 0; k < layouts; ++k) {
     const fs::path folder = cg::test::scratch_dir("layouts_" + samples.front()[k].name);
     for (std::size_t m = 0; m < models.size(); ++m) {
-      // A count-one-line teapot is one line of 1.1 MiB, past the readers' longest line (1 MiB,
-      // docs/formats.md): that one model stays ours.
-      const bool too_long = samples[m][k].text.size() > (std::size_t{1} << 20) && samples[m][k].layout == "count-one-line";
-      if (too_long) fs::copy_file(ours / models[m], folder / models[m], fs::copy_options::overwrite_existing);
-      else std::ofstream(folder / models[m], std::ios::binary) << samples[m][k].text;
+      std::ofstream(folder / models[m], std::ios::binary) << samples[m][k].text;
     }
     for (const StaffScene& s : scenes) {
       if (s.lit && !(samples.front()[k].attributes & cg::kNormal)) continue;

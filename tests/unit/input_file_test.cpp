@@ -128,10 +128,10 @@ TEST_F(InputFiles, a_header_promising_more_than_its_lines_can_hold_is_refused_be
   EXPECT_THAT(error_of([&] { cg::read_model_file(path("i.3d")); }), HasSubstr("i.3d:1: header promises more data"));
 }
 
-TEST_F(InputFiles, a_line_longer_than_a_mebibyte_is_not_a_model_and_is_not_held) {
-  write("m.3d", "#cg3d version=1 layout=triangles vertices=3 triangles=1\n" + std::string(3u << 20, '1'));
-  EXPECT_EQ(error_of([&] { cg::read_model_file(path("m.3d"), 4096); }),
-            path("m.3d") + ":2: a line longer than 1.0 MiB: not a model file");
+TEST_F(InputFiles, a_line_longer_than_16_mebibytes_is_not_a_model_and_is_not_held) {
+  write("m.3d", "#cg3d version=1 layout=triangles vertices=3 triangles=1\n" + std::string(17u << 20, '1'));
+  EXPECT_EQ(error_of([&] { cg::read_model_file(path("m.3d"), 1u << 20); }),
+            path("m.3d") + ":2: a line longer than 16.0 MiB: not a model file");
 }
 
 TEST_F(InputFiles, zeros_after_a_header_are_refused_at_the_first_block) {

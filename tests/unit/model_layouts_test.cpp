@@ -202,7 +202,7 @@ TEST(ModelLayouts, broken_files_are_refused_at_their_line) {
   EXPECT_THAT(error_of("0 0 0 0 0 0 0 0 0\n1 0 0\n"), HasSubstr("m.3d:2:"));
   EXPECT_THAT(error_of("3 1\n0 0 0\n1 0 0\n0 1 0\n0 1.5 2\n"), HasSubstr("m.3d:5:"));
   // A line longer than any model line.
-  EXPECT_THAT(error_of("3\n" + std::string(2 << 20, '1') + "\n"), HasSubstr("longer than"));
+  EXPECT_THAT(error_of("3\n" + std::string(17 << 20, '1') + "\n"), HasSubstr("longer than"));
 }
 
 TEST(ModelLayouts, most_triangles_winding_against_the_files_normals_are_warned) {
