@@ -86,102 +86,117 @@ class Repairer {
 
   void note(int line, std::string what) { out_.repairs.push_back({line, std::move(what)}); }
 
+  // The attribute values of one kind that one start tag had mended, listed for one note.
+  struct MendedValues {
+    std::string list;          // "name=value name=value", as written
+    int line = 0;              // where the first was met
+    std::size_t index = 0;     // where its note goes in the repairs (text order)
+    std::size_t first_at = 0;  // where the first value began in the input
+
+    void add(std::string_view name, std::string_view written, int at_line, std::size_t note_index, std::size_t at) {
+      if (list.empty()) {
+        line = at_line, index = note_index, first_at = at;
+      } else {
+        list.push_back(' ');
+      }
+      list.append(name).append("=").append(written);
+    }
+  };
+
   // From `<name` to the tag's `>`; returns early (leaving the rest to the main loop and then to
   // tinyxml2) at anything that is not an attribute.
   void start_tag() {
     std::size_t n = 1;
     while (is_name_char(at(pos_ + n))) ++n;
     copy(n);
-    std::string unquoted, curly;
-    int unquoted_line = 0, curly_line = 0;
-    std::size_t unquoted_index = 0, curly_index = 0;  // where their notes go, in text order
-    std::size_t unquoted_at = 0, curly_at = 0;        // where their first values began
-    for (;;) {
-      copy_spaces();
-      const char c = at(pos_);
-      if (c == '>' || (c == '/' && at(pos_ + 1) == '>') || c == '\0') break;
-      if (c == ',') {
-        note(line_, "stray ',' between attributes ignored");
-        out_.text += ' ';
-        ++pos_;
-        continue;
-      }
-      if (!is_name_start(c)) break;
-      const std::size_t name_begin = pos_;
-      std::size_t len = 0;
-      while (is_name_char(at(pos_ + len))) ++len;
-      const std::string_view name = in_.substr(name_begin, len);
-      copy(len);
-      copy_spaces();
-      if (at(pos_) != '=') break;
-      copy(1);
-      copy_spaces();
-      if (const Quote open = typographic_quote(in_.substr(pos_)); open.length > 0) {
-        if (curly.empty()) curly_at = pos_;
-        if (typographic_value(name, open, curly, curly_line, curly_index)) continue;
-      }
-      const char q = at(pos_);
-      if (q == '"' || q == '\'') {
-        const std::size_t close = in_.find(q, pos_ + 1);
-        if (close == std::string_view::npos) break;
-        copy(close + 1 - pos_);
-        continue;
-      }
-      std::size_t vlen = 0;
-      for (;;) {
-        const char v = at(pos_ + vlen);
-        if (v == '\0' || is_space(v) || v == '>' || v == '<' || (v == '/' && at(pos_ + vlen + 1) == '>'))
-          break;
-        ++vlen;
-      }
-      std::string_view value = in_.substr(pos_, vlen);
-      std::size_t commas = 0;
-      while (!value.empty() && value.back() == ',') {
-        value.remove_suffix(1);
-        ++commas;
-      }
-      const bool has_double = value.find('"') != std::string_view::npos;
-      if (value.empty() || (has_double && value.find('\'') != std::string_view::npos)) break;
-      const char wrap = has_double ? '\'' : '"';
-      out_.text += wrap;
-      out_.text += value;
-      out_.text += wrap;
-      if (unquoted.empty()) {
-        unquoted_line = line_;
-        unquoted_index = out_.repairs.size();
-        unquoted_at = pos_;
-      }
-      if (!unquoted.empty()) unquoted.push_back(' ');
-      unquoted.append(name).append("=").append(value);
-      pos_ += value.size();
-      if (commas > 0) {
-        note(line_, "stray ',' between attributes ignored");
-        out_.text.append(commas, ' ');
-        pos_ += commas;
-      }
+    MendedValues unquoted, curly;
+    while (attribute(unquoted, curly)) {
     }
     // Each list's note goes where its first value was met; the later-met list is inserted first,
     // so that the other's index still means what it meant when it was taken.
     struct Note {
-      const std::string* list;
-      int line;
-      std::size_t index, first_at;
+      const MendedValues* values;
       const char* what;
     };
-    Note notes[2] = {{&unquoted, unquoted_line, unquoted_index, unquoted_at, "attribute values without quotes read as quoted: "},
-                     {&curly, curly_line, curly_index, curly_at, "typographic quotes around attribute values read as plain quotes: "}};
-    if (notes[0].first_at < notes[1].first_at) std::swap(notes[0], notes[1]);
-    for (const Note& n : notes)
-      if (!n.list->empty())
-        out_.repairs.insert(out_.repairs.begin() + static_cast<std::ptrdiff_t>(n.index), {n.line, n.what + *n.list});
+    Note notes[2] = {{&unquoted, "attribute values without quotes read as quoted: "},
+                     {&curly, "typographic quotes around attribute values read as plain quotes: "}};
+    if (notes[0].values->first_at < notes[1].values->first_at) std::swap(notes[0], notes[1]);
+    for (const Note& note : notes)
+      if (!note.values->list.empty())
+        out_.repairs.insert(out_.repairs.begin() + static_cast<std::ptrdiff_t>(note.values->index),
+                            {note.values->line, note.what + note.values->list});
+  }
+
+  // One attribute of a start tag, or a stray comma between two; false at the tag's end or at
+  // anything that is not an attribute.
+  bool attribute(MendedValues& unquoted, MendedValues& curly) {
+    copy_spaces();
+    const char c = at(pos_);
+    if (c == '>' || (c == '/' && at(pos_ + 1) == '>') || c == '\0') return false;
+    if (c == ',') {
+      note(line_, "stray ',' between attributes ignored");
+      out_.text += ' ';
+      ++pos_;
+      return true;
+    }
+    if (!is_name_start(c)) return false;
+    const std::size_t name_begin = pos_;
+    std::size_t len = 0;
+    while (is_name_char(at(pos_ + len))) ++len;
+    const std::string_view name = in_.substr(name_begin, len);
+    copy(len);
+    copy_spaces();
+    if (at(pos_) != '=') return false;
+    copy(1);
+    copy_spaces();
+    if (const Quote open = typographic_quote(in_.substr(pos_)); open.length > 0 && typographic_value(name, open, curly))
+      return true;
+    const char q = at(pos_);
+    if (q == '"' || q == '\'') {
+      const std::size_t close = in_.find(q, pos_ + 1);
+      if (close == std::string_view::npos) return false;
+      copy(close + 1 - pos_);
+      return true;
+    }
+    return unquoted_value(name, unquoted);
+  }
+
+  // At a value without quotes: writes it quoted (trailing commas become spaces, each noted) and
+  // records it in `unquoted`; false (nothing copied) where no quoting can hold it.
+  bool unquoted_value(std::string_view name, MendedValues& unquoted) {
+    std::size_t vlen = 0;
+    for (;;) {
+      const char v = at(pos_ + vlen);
+      if (v == '\0' || is_space(v) || v == '>' || v == '<' || (v == '/' && at(pos_ + vlen + 1) == '>')) break;
+      ++vlen;
+    }
+    std::string_view value = in_.substr(pos_, vlen);
+    std::size_t commas = 0;
+    while (!value.empty() && value.back() == ',') {
+      value.remove_suffix(1);
+      ++commas;
+    }
+    const bool has_double = value.find('"') != std::string_view::npos;
+    if (value.empty() || (has_double && value.find('\'') != std::string_view::npos)) return false;
+    const char wrap = has_double ? '\'' : '"';
+    out_.text += wrap;
+    out_.text += value;
+    out_.text += wrap;
+    unquoted.add(name, value, line_, out_.repairs.size(), pos_);
+    pos_ += value.size();
+    if (commas > 0) {
+      note(line_, "stray ',' between attributes ignored");
+      out_.text.append(commas, ' ');
+      pos_ += commas;
+    }
+    return true;
   }
 
   // At a value that opens with the typographic quote `open`: when a quote of its kind (a
   // typographic one or the plain one it stands for) closes it before the line or the tag ends,
-  // writes the value between them in plain quotes, records it in `list` and returns true;
+  // writes the value between them in plain quotes, records it in `curly` and returns true;
   // otherwise copies nothing and returns false (the value is then read as an unquoted one).
-  bool typographic_value(std::string_view name, Quote open, std::string& list, int& line,
-                         std::size_t& index) {
+  bool typographic_value(std::string_view name, Quote open, MendedValues& curly) {
     const std::size_t begin = pos_ + open.length;
     std::size_t end = begin, close = 0;
     for (; end < in_.size(); ++end) {
@@ -204,9 +219,7 @@ class Repairer {
     out_.text += wrap;
     out_.text += value;
     out_.text += wrap;
-    if (list.empty()) line = line_, index = out_.repairs.size();
-    if (!list.empty()) list.push_back(' ');
-    list.append(name).append("=").append(in_.substr(pos_, end + close - pos_));
+    curly.add(name, in_.substr(pos_, end + close - pos_), line_, out_.repairs.size(), pos_);
     pos_ = end + close;
     return true;
   }
