@@ -381,6 +381,9 @@ class Browser : public ::testing::Test {
         if (const std::string f = e.path().filename().string(); f.ends_with(".3d") || f.ends_with(".3d.indexed") || f.ends_with(".jpg"))
           files.push_back("scenes/" + f);
       jobs.back()["drop"] = files;
+      add("folder-dropped", "index.html?ui=0", true);  // the same files as a folder inside a folder
+      jobs.back()["drop"] = files;
+      jobs.back()["drop_folder"] = "lab/test_4_6";
     }
     if (!find("test_2_4").name.empty()) {
       add("edited", scene_page("test_2_4.xml", 0), false);
@@ -619,6 +622,13 @@ TEST_F(Browser, a_ply_model_read_in_the_page_says_assimp_is_not_there) {
 TEST_F(Browser, a_dropped_scene_with_its_files_is_read_in_the_page) {
   scene_skip_check();
   check_dropped("scene-dropped", "test_4_6.xml", "test_4_6.xml dropped");
+}
+
+// A dropped folder (the scene's folder inside another) is walked through the entries the browser
+// gives for it, and its scene read and drawn as the dropped files are.
+TEST_F(Browser, a_dropped_folder_holding_a_scene_is_read_in_the_page) {
+  scene_skip_check();
+  check_dropped("folder-dropped", "test_4_6.xml", "test_4_6 folder dropped");
 }
 
 // An edit in the editor pane redraws (the engine's frame of the edited scene, not the old one),

@@ -15,6 +15,10 @@
 //              "screenshot": "x.png" (optional),
 //              "drop": ["scenes/x.gltf", "scenes/x.bin"] (optional: files the page fetches and
 //                      that are then dropped on it, as a person drags them from a file manager),
+//              "drop_folder": "lab/scene" (optional, with "drop": the files dropped as the folder
+//                      "lab" holding the folder "scene" that holds them: the entries a browser
+//                      gives for a dropped folder, FileSystemDirectoryEntry and its reader, which
+//                      hands them out three at a time as readEntries batches do),
 //              "edits": [{ "from": "y=\"1\"", "to": "y=\"2\"", "screenshot": "x-edited.png" }]
 //                      (optional: once the page is ready, each replaces text in the editor pane's
 //                      scene XML in turn, as typing does, and waits for the page's new title) }] }
@@ -61,6 +65,41 @@ async function drop(urls) {
   window.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, cancelable: true }));
 }
 
+// Runs in the page: fetches `urls` and drops them on the window as the folder `folder` ("a/b":
+// the folder a holding the folder b holding the files), through the entries API a browser gives
+// for a dropped folder (puppeteer cannot drag a real one).
+async function dropFolder(urls, folder) {
+  const files = [];
+  for (const url of urls) files.push(new File([await (await fetch(url)).blob()], url.split('/').pop()));
+  const fileEntry = (file, dir) => ({
+    isFile: true, isDirectory: false, name: file.name, fullPath: `${dir}/${file.name}`,
+    file: (resolve) => setTimeout(() => resolve(file)),
+  });
+  const folderEntry = (path, children) => ({
+    isFile: false, isDirectory: true, name: path.split('/').pop(), fullPath: path,
+    createReader: () => {
+      let at = 0;
+      return {
+        readEntries: (resolve) => {
+          const batch = children.slice(at, at + 3);
+          at += batch.length;
+          setTimeout(() => resolve(batch));
+        },
+      };
+    },
+  });
+  const parts = folder.split('/');
+  let path = `/${parts.join('/')}`;
+  let entry = folderEntry(path, files.map((f) => fileEntry(f, path)));
+  for (let k = parts.length - 1; k > 0; --k) {
+    path = `/${parts.slice(0, k).join('/')}`;
+    entry = folderEntry(path, [entry]);
+  }
+  const event = new Event('drop', { cancelable: true });
+  Object.defineProperty(event, 'dataTransfer', { value: { files: [], items: [{ webkitGetAsEntry: () => entry }] } });
+  window.dispatchEvent(event);
+}
+
 async function main() {
   if (process.argv.length !== 3) {
     console.error('usage: node render_pages.mjs JOBS.json');
@@ -102,7 +141,8 @@ async function main() {
         const timeout = (spec.timeout_s ?? 120) * 1000;
         if (job.drop) {
           await page.waitForFunction(() => document.getElementById('message').textContent.startsWith('Drop'), { timeout });
-          await page.evaluate(drop, job.drop);
+          if (job.drop_folder) await page.evaluate(dropFolder, job.drop, job.drop_folder);
+          else await page.evaluate(drop, job.drop);
           await page.waitForFunction(
             () => document.title.endsWith(' — cg-toolchain viewer') || document.title.startsWith('error:'),
             { timeout, polling: spec.poll_ms ?? 100 });
