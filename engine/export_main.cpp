@@ -75,7 +75,10 @@ int run_export(const scene::Scene& scene, const EngineOptions& options) {
     std::printf("animation: %s; %s, %zu keys; largest deviation from the engine between keys: %s%.3g degrees\n",
                 layout.c_str(), count(s.channels, "channel", "channels").c_str(), s.keys, position,
                 s.worst_angle_error_degrees);
-    if (!s.seamless && !options.export_loops) std::printf("animation: %s\n", s.cycle_note.c_str());
+    if (!s.seamless && !options.export_loops)
+      std::printf("animation: %s (--export-animation loops: one animation a period, which a player loops on its "
+                  "own, never jumping)\n",
+                  s.cycle_note.c_str());
   }
   return 0;
 }

@@ -65,7 +65,10 @@ TEST_F(ExportCli, export_cycle_sets_the_animations_length) {
   const auto r = engine({"scene.xml", "--export", "out.glb", "--export-cycle", "6"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("repeating every 6 s"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("1 of 1 motions jump back to their start at each repeat"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 of 1 motions jump back to their start at each repeat (--export-animation loops: one "
+                       "animation a period, which a player loops on its own, never jumping)\n"),
+            std::string::npos)
+      << r.out;
 }
 
 TEST_F(ExportCli, export_animation_loops_writes_one_loop_a_period) {
