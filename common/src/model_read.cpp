@@ -177,9 +177,10 @@ bool looks_like_obj(std::string_view line) {
 // not used once `r` has moved: a streaming reader's lines live in its buffer).
 bool comments_before_numbers(LineReader& r, std::string_view first) {
   std::string_view line = trim(first);
-  while (!line.empty() && line[0] == '#')
-    if (r.next(line)) line = trim(line);
-    else return false;
+  while (!line.empty() && line[0] == '#') {
+    if (!r.next(line)) return false;
+    line = trim(line);
+  }
   const char c = line.empty() ? ' ' : line[0];
   return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
 }
@@ -286,7 +287,8 @@ ModelReading read_other_layout(const OpenReader& open, const std::string& name,
 }
 
 // Any form: ours (#cg3d header) and OBJ by their first line (where it is a "#" comment, by the
-// first line after the comments), everything else by the whole file's shape (layouts.hpp). `layout` is a name from model_layout_names(), or empty.
+// first line after the comments), everything else by the whole file's shape (layouts.hpp).
+// `layout` is a name from model_layout_names(), or empty.
 // `total_size` (the whole text's bytes) is known once `open` has been called.
 ModelReading parse_lines(const OpenReader& open, const std::uint64_t& total_size, const std::string& name,
                          std::string_view layout) {

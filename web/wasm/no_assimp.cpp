@@ -22,8 +22,8 @@ bool has_statement(std::string_view text, std::string_view key) {
     if (end == std::string_view::npos) end = text.size();
     std::string_view line = text.substr(at, end - at);
     while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
-    if (line.size() > key.size() && line.substr(0, key.size()) == key && (line[key.size()] == ' ' || line[key.size()] == '\t'))
-      return true;
+    const bool starts = line.size() > key.size() && line.substr(0, key.size()) == key;
+    if (starts && (line[key.size()] == ' ' || line[key.size()] == '\t')) return true;
     at = end + 1;
   }
   return false;
