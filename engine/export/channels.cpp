@@ -36,11 +36,19 @@ class Engine {
   anim::TransformAt at_;
 };
 
-// The angle between two rotations, in degrees, accurate for tiny angles too.
-double angle_degrees(const glm::dquat& a, const glm::dquat& b) {
+// How far apart two unit rotations are, as the tangent of half the angle between them: a measure
+// that grows with the angle (2 atan of it is the angle), cheap enough for every measured point.
+double half_angle_tangent(const glm::dquat& a, const glm::dquat& b) {
   const glm::dquat d = glm::conjugate(a) * b;
-  const double v = glm::length(glm::dvec3(d.x, d.y, d.z));
-  return glm::degrees(2.0 * std::atan2(v, std::abs(d.w)));
+  return glm::length(glm::dvec3(d.x, d.y, d.z)) / std::abs(d.w);
+}
+
+double degrees_of_half_angle_tangent(double tangent) { return glm::degrees(2.0 * std::atan(tangent)); }
+
+// The angle between two rotations, in degrees, accurate for tiny angles too (a half turn: the
+// tangent is infinite, the angle 180).
+double angle_degrees(const glm::dquat& a, const glm::dquat& b) {
+  return degrees_of_half_angle_tangent(half_angle_tangent(a, b));
 }
 
 glm::dquat slerp(glm::dquat a, glm::dquat b, double s) {
@@ -177,15 +185,6 @@ std::size_t locate(const Channel& c, double t, double& s) {
   s = (t - t0) / (t1 - t0);
   return k;
 }
-
-// How far apart two unit rotations are, as the tangent of half the angle between them: a measure
-// that grows with the angle (angle_degrees is 2 atan of it), cheap enough for every measured point.
-double half_angle_tangent(const glm::dquat& a, const glm::dquat& b) {
-  const glm::dquat d = glm::conjugate(a) * b;
-  return glm::length(glm::dvec3(d.x, d.y, d.z)) / std::abs(d.w);
-}
-
-double degrees_of_half_angle_tangent(double tangent) { return glm::degrees(2.0 * std::atan(tangent)); }
 
 // The largest distance between a translation channel and the engine at `points` points between
 // consecutive keys.
